@@ -154,15 +154,26 @@ fn third_contact_appears_with_speed() {
 }
 
 /// Under pure axial load every ball has the same state, so the same kinematics (ω_b exactly,
-/// being solved once; forces to round-off of the balls' azimuths).
+/// being solved once; forces to round-off of the balls' azimuths: the pocket force, a small
+/// balance of contact tractions, to 10⁻¹² of the largest contact load).
 #[test]
 fn identical_balls_get_identical_kinematics() {
     let case = paper("4pcbb-1234.toml");
     let s = solve(&case, &at(&case, 10_000.0, 10_000.0));
     let first = &s.balls[0];
+    let largest_load = s.quasi_static.balls[0]
+        .contacts
+        .iter()
+        .map(|c| c.load)
+        .fold(0.0, f64::max);
     for b in &s.balls[1..] {
         assert_eq!(b.omega, first.omega);
-        assert!((b.cage_force - first.cage_force).abs() <= 1e-12 * first.cage_force.abs());
+        assert!(
+            (b.cage_force - first.cage_force).abs() <= 1e-12 * largest_load,
+            "{} vs {}",
+            b.cage_force,
+            first.cage_force
+        );
         assert!((b.power.total() - first.power.total()).abs() <= 1e-12 * first.power.total());
     }
     // The pocket forces cancel around the cage: the land carries nothing.
@@ -386,4 +397,49 @@ fn a_failed_analysis_reports_its_own_termination() {
     let json = serde_json::to_value(&r).expect("json");
     assert_eq!(json["termination"], "cage-not-converged");
     assert!(json["kinematics"]["coupling_change"].is_null());
+}
+
+/// The first pass of a cold solve (docs/model.md §8.5) only supplies the start: the result
+/// equals the single-pass solve with the case's own rule to the coupling tolerance (10⁻⁴ of the
+/// loads and of ω_c; the two converge on the same state from different sides, so the cage speed
+/// and the losses agree to that order), under both hypotheses, on the two paper bearings.
+#[test]
+fn first_pass_does_not_change_the_result() {
+    let cases = [
+        ("4pcbb-13.toml", 60_000.0, 1_000.0),
+        ("4pcbb-1234.toml", 10_000.0, 10_000.0),
+    ];
+    for (name, rpm, fx) in cases {
+        let case = paper(name);
+        for hypothesis in [
+            KinematicHypothesis::Equilibrium,
+            KinematicHypothesis::PowerMinimisation,
+        ] {
+            let p = with(at(&case, rpm, fx), |o| o.hypothesis = hypothesis);
+            let two = solve(&case, &p);
+            let one = p.solve_single_pass(&case.solver);
+            assert!(one.status.converged(), "{name} {hypothesis}: {:?}", one.status);
+            let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs();
+            assert!(
+                close(two.cage_speed, one.cage_speed, 1e-4),
+                "{name} {hypothesis}: ω_c {} vs {}",
+                two.cage_speed,
+                one.cage_speed
+            );
+            assert!(
+                close(two.power.total(), one.power.total(), 1e-3),
+                "{name} {hypothesis}: P {} vs {}",
+                two.power.total(),
+                one.power.total()
+            );
+            for (a, b) in two.balls.iter().zip(&one.balls) {
+                assert!(
+                    (a.pitch_angle - b.pitch_angle).abs() <= 1e-3_f64.to_radians().max(1e-3 * b.pitch_angle.abs()),
+                    "{name} {hypothesis}: β {} vs {}",
+                    a.pitch_angle,
+                    b.pitch_angle
+                );
+            }
+        }
+    }
 }

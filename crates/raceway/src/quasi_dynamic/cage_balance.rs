@@ -37,6 +37,17 @@ pub(super) const CAGE_TOLERANCE: f64 = 1e-6;
 /// Cage speeds tried at most in one search.
 const MAX_EVALUATIONS: usize = 60;
 
+/// Which other steady states the cage solve checks at its root (power minimisation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum GlobalCheck {
+    /// None: the branch the search continues.
+    None,
+    /// The local minima met so far (found by an earlier search).
+    Known,
+    /// Those and the starts of control by every loaded contact.
+    Discover,
+}
+
 /// The balls of one quasi-static state and which of them share a kinematic solve.
 pub(super) struct BallSet<'a> {
     pub(super) balls: Vec<BallForceModel<'a>>,
@@ -103,6 +114,7 @@ impl QuasiDynamicProblem {
             let (a, b) = (&starts[l], &starts[j]);
             let same = a.pocket == b.pocket
                 && a.global == b.global
+                && a.discover == b.discover
                 && (a.omega - b.omega).norm() <= 1e-9 * a.omega.norm();
             if same { l } else { j }
         };
@@ -221,7 +233,7 @@ impl QuasiDynamicProblem {
         qs: &QuasiStaticSolution,
         guess: f64,
         starts: &mut [BallStart],
-        global_check: bool,
+        global_check: GlobalCheck,
     ) -> std::result::Result<CageEvaluation, String> {
         let set = self.ball_set(qs);
         let (mut x, mut solved) = match self.cage_root(qs, &set, guess, starts) {
@@ -254,7 +266,9 @@ impl QuasiDynamicProblem {
                 }
             }
         };
-        if self.options.hypothesis != KinematicHypothesis::PowerMinimisation || !global_check {
+        if self.options.hypothesis != KinematicHypothesis::PowerMinimisation
+            || global_check == GlobalCheck::None
+        {
             return Ok(x);
         }
         // Several steady states may exist (a ball can have several local minima of its
@@ -270,6 +284,7 @@ impl QuasiDynamicProblem {
             pool_known_minima(&mut global, &solved, x.cage_speed);
             for g in &mut global {
                 g.global = true;
+                g.discover = global_check == GlobalCheck::Discover;
             }
             let checked = self.evaluate_cage(qs, &set, x.cage_speed, &global, false);
             let moved = x.motions.iter().zip(&checked.motions).any(|(a, b)| {

@@ -13,7 +13,7 @@
 //! quasi-static state is solved again with the new loading (relaxed if the residual grows) and
 //! the kinematics are continued from their last solution.
 
-use super::cage_balance::CageEvaluation;
+use super::cage_balance::{CageEvaluation, GlobalCheck};
 use super::solution;
 use super::{
     BallForceModel, BallStart, KinematicHypothesis, PocketRegime, QuasiDynamicProblem,
@@ -23,13 +23,67 @@ use crate::numerics::{Outcome, Termination};
 use crate::quasi_static::{
     ImposedBall, MAX_CONTACTS, QuasiStaticSolution, SolverOptions, TangentialLoading,
 };
+use crate::traction::{Quadrature, QuadratureScheme};
 use nalgebra::Vector3;
 
+/// The rule of the first pass of a cold solve ([`QuasiDynamicProblem::solve_with`]): the
+/// split rule with 6 × 4 points per piece, about a quarter of the default's nodes, whose forces
+/// and powers are within ~1 % of the converged ones on the paper's bearings.
+pub const FIRST_PASS_QUADRATURE: Quadrature = Quadrature::split(6, 4);
+
 impl QuasiDynamicProblem {
+    /// One operating point (docs/model.md §8.5). Without a neighbour to start from, the search
+    /// (cage root, branch jumps, global minima, coupling) is first run with the coarse
+    /// [`FIRST_PASS_QUADRATURE`], and the problem's own rule then continues from that state:
+    /// every reported quantity comes from the second pass, converged to the same tolerances as
+    /// a cold solve (the first pass only supplies the start). When either pass fails, the cold
+    /// solve with the problem's rule is run as before.
     pub(super) fn solve_with(
         &self,
         solver: &SolverOptions,
         previous: Option<&QuasiDynamicSolution>,
+    ) -> QuasiDynamicSolution {
+        if previous.is_none()
+            && let Some(first) = self.first_pass()
+        {
+            let start = first.solve_coupled(solver, None, GlobalCheck::Discover);
+            if start.status.converged() {
+                // The first pass has searched the other steady states: the second revisits
+                // the minima it found.
+                let continued = self.solve_coupled(solver, Some(&start), GlobalCheck::Known);
+                if continued.status.converged() {
+                    return continued;
+                }
+            }
+        }
+        self.solve_coupled(solver, previous, GlobalCheck::Discover)
+    }
+
+    /// The problem with the first-pass rule, when a first pass applies: a kinematic hypothesis
+    /// to solve and a split rule finer than the first pass's.
+    fn first_pass(&self) -> Option<Self> {
+        let rule = self.options.tribology.quadrature;
+        let finer = rule.scheme == QuadratureScheme::Split
+            && rule.transverse * rule.rolling
+                > FIRST_PASS_QUADRATURE.transverse * FIRST_PASS_QUADRATURE.rolling;
+        if self.options.hypothesis == KinematicHypothesis::RaceControl || !finer {
+            return None;
+        }
+        let mut options = self.options;
+        options.tribology.quadrature = FIRST_PASS_QUADRATURE;
+        Some(Self {
+            options,
+            ..self.clone()
+        })
+    }
+
+    /// The coupled iteration from the quasi-static start or from `previous`, the other steady
+    /// states checked on the first geometry as `check` says.
+    pub(super) fn solve_coupled(
+        &self,
+        solver: &SolverOptions,
+        previous: Option<&QuasiDynamicSolution>,
+        check: GlobalCheck,
     ) -> QuasiDynamicSolution {
         let qs = &self.quasi_static;
         let race_control = match previous {
@@ -53,6 +107,7 @@ impl QuasiDynamicProblem {
                     omega: Vector3::from(b.omega),
                     pocket: b.pocket,
                     global: false,
+                    discover: false,
                     known: b.known,
                 })
                 .collect(),
@@ -104,15 +159,27 @@ impl QuasiDynamicProblem {
             // The other steady states are looked for once per operating point, on the first
             // geometry (the coupling moves the geometry too little to reorder them).
             let saved = starts.clone();
+            let first = if iteration == 0 {
+                check
+            } else {
+                GlobalCheck::None
+            };
             let evaluation =
-                match self.solve_cage(&current, cage_speed, &mut starts, iteration == 0) {
+                match self.solve_cage(&current, cage_speed, &mut starts, first) {
                     Ok(e) => e,
                     Err(message) => {
                         // A continued branch that lost its cage balance on the new geometry: the
                         // search for the other steady states, from the last ones.
                         starts = saved;
                         match (iteration > 0)
-                            .then(|| self.solve_cage(&current, cage_speed, &mut starts, true))
+                            .then(|| {
+                                self.solve_cage(
+                                    &current,
+                                    cage_speed,
+                                    &mut starts,
+                                    GlobalCheck::Discover,
+                                )
+                            })
                         {
                             Some(Ok(e)) => e,
                             _ => {

@@ -36,6 +36,7 @@ pub use ball_forces::{BallForceModel, BallForces, ContactForces, TribologyOption
 pub use hypothesis::{BallKinematics, BallStart, KinematicHypothesis, PocketRegime};
 
 pub use solution::{BallSolution, CageState, PowerLoss, QuasiDynamicSolution};
+pub use coupling::FIRST_PASS_QUADRATURE;
 
 use crate::cage::Cage;
 use crate::error::{Error, Param, Result};
@@ -145,9 +146,17 @@ impl QuasiDynamicProblem {
         Self::new(self.quasi_static, self.cage, options)
     }
 
-    /// Solves from the quasi-static start.
+    /// Solves from the quasi-static start (a first pass with the coarse
+    /// [`FIRST_PASS_QUADRATURE`] supplies the start of the problem's own rule; docs/model.md
+    /// §8.5).
     pub fn solve(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
         self.solve_with(solver, None)
+    }
+
+    /// Solves from the quasi-static start with the problem's own rule only, without the first
+    /// pass of [`Self::solve`] (the reference that pass is checked against).
+    pub fn solve_single_pass(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
+        self.solve_coupled(solver, None, cage_balance::GlobalCheck::Discover)
     }
 
     /// Solves starting from a previous operating point (a sweep's neighbour).

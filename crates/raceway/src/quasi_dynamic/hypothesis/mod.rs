@@ -86,6 +86,9 @@ pub struct BallStart {
     /// Search the other local minima too (power minimisation: the starts of race control about
     /// every contact).
     pub global: bool,
+    /// With `global`: also start from control by every loaded contact (the discovery of
+    /// minima not met before); without, only the known minima are revisited.
+    pub discover: bool,
     /// Other local minima found before (power minimisation also continues each of them and
     /// keeps the least power: the global minimum stays consistent along a cage search).
     pub known: [Option<KnownMinimum>; KNOWN_MINIMA],
@@ -97,6 +100,7 @@ impl From<Vector3<f64>> for BallStart {
             omega,
             pocket: PocketRegime::Unknown,
             global: true,
+            discover: true,
             known: [None; KNOWN_MINIMA],
         }
     }
@@ -109,6 +113,7 @@ impl BallStart {
             omega: kinematics.omega,
             pocket: kinematics.pocket,
             global: false,
+            discover: false,
             known: kinematics.known,
         }
     }

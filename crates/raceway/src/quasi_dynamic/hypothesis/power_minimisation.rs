@@ -895,11 +895,13 @@ pub(super) fn solve(ball: &BallForceModel, cage_speed: f64, start: BallStart) ->
         // warm solve follows its own branch only (the cage solve checks the other branches
         // at its root).
         starts.extend(start.known.iter().flatten().copied());
-        starts.extend(
-            ball.contact_control_starts(cage_speed)
-                .into_iter()
-                .map(|w| (w, PocketRegime::Unknown)),
-        );
+        if start.discover {
+            starts.extend(
+                ball.contact_control_starts(cage_speed)
+                    .into_iter()
+                    .map(|w| (w, PocketRegime::Unknown)),
+            );
+        }
     }
     // Starts closer than 10⁻⁹|ω| to an earlier one (the contact-control start is often the
     // warm start itself) are solved once.
@@ -943,6 +945,7 @@ pub(super) fn solve(ball: &BallForceModel, cage_speed: f64, start: BallStart) ->
             cage_speed,
             BallStart {
                 global: true,
+                discover: true,
                 pocket: PocketRegime::Unknown,
                 ..start
             },
