@@ -418,7 +418,11 @@ fn first_pass_does_not_change_the_result() {
             let p = with(at(&case, rpm, fx), |o| o.hypothesis = hypothesis);
             let two = solve(&case, &p);
             let one = p.solve_single_pass(&case.solver);
-            assert!(one.status.converged(), "{name} {hypothesis}: {:?}", one.status);
+            assert!(
+                one.status.converged(),
+                "{name} {hypothesis}: {:?}",
+                one.status
+            );
             let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs();
             assert!(
                 close(two.cage_speed, one.cage_speed, 1e-4),
@@ -434,7 +438,8 @@ fn first_pass_does_not_change_the_result() {
             );
             for (a, b) in two.balls.iter().zip(&one.balls) {
                 assert!(
-                    (a.pitch_angle - b.pitch_angle).abs() <= 1e-3_f64.to_radians().max(1e-3 * b.pitch_angle.abs()),
+                    (a.pitch_angle - b.pitch_angle).abs()
+                        <= 1e-3_f64.to_radians().max(1e-3 * b.pitch_angle.abs()),
                     "{name} {hypothesis}: β {} vs {}",
                     a.pitch_angle,
                     b.pitch_angle

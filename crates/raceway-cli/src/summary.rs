@@ -135,7 +135,75 @@ pub fn render(case: &Case, r: &Report) -> String {
     for note in &r.diagnostics {
         let _ = writeln!(s, "note: {note}");
     }
-    s
+    without_negative_zeros(&s)
+}
+
+/// The text with every number printed as a negative zero ("-0.000", "-0.0", "-0.00e0": a value
+/// that rounds to zero at its precision) written as zero: in a padded column the sign becomes a
+/// space (the column keeps its width), in running text it is dropped.
+fn without_negative_zeros(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        let starts_number = i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '.');
+        if c == '-' && starts_number && chars.get(i + 1) == Some(&'0') {
+            // The number's extent: digits and one point, then an optional exponent.
+            let mut j = i + 1;
+            while j < chars.len() && (chars[j].is_ascii_digit() || chars[j] == '.') {
+                j += 1;
+            }
+            let mantissa: String = chars[i + 1..j].iter().collect();
+            if j < chars.len() && chars[j] == 'e' {
+                j += 1;
+                if j < chars.len() && (chars[j] == '-' || chars[j] == '+') {
+                    j += 1;
+                }
+                while j < chars.len() && chars[j].is_ascii_digit() {
+                    j += 1;
+                }
+            }
+            let zero = mantissa.chars().all(|d| d == '0' || d == '.');
+            let ends = j == chars.len() || !chars[j].is_alphanumeric();
+            if zero && ends {
+                let padded = i >= 2 && chars[i - 1] == ' ' && chars[i - 2] == ' ';
+                if padded || i == 0 || chars[i - 1] == '\n' {
+                    out.push(' ');
+                }
+                out.extend(&chars[i + 1..j]);
+                i = j;
+                continue;
+            }
+        }
+        out.push(c);
+        i += 1;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::without_negative_zeros;
+
+    /// Negative zeros lose their sign, columns keep their width, real negatives are kept.
+    #[test]
+    fn negative_zeros_are_written_as_zero() {
+        assert_eq!(
+            without_negative_zeros("radial y -0.000 µm, z -0.0001 µm, F_y -0.0 N"),
+            "radial y 0.000 µm, z -0.0001 µm, F_y 0.0 N"
+        );
+        assert_eq!(
+            without_negative_zeros("   -2.01  -0.000   -0.110"),
+            "   -2.01   0.000   -0.110"
+        );
+        assert_eq!(without_negative_zeros("k -0.00e0 x"), "k 0.00e0 x");
+        assert_eq!(
+            without_negative_zeros("a-0.0 (-0.5) -10.0"),
+            "a-0.0 (-0.5) -10.0"
+        );
+        assert_eq!(without_negative_zeros("(-0.0)\n-0.0 x"), "(0.0)\n 0.0 x");
+    }
 }
 
 /// The lubricant at the inlet and the film of every loaded contact.

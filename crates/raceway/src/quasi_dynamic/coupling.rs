@@ -164,35 +164,27 @@ impl QuasiDynamicProblem {
             } else {
                 GlobalCheck::None
             };
-            let evaluation =
-                match self.solve_cage(&current, cage_speed, &mut starts, first) {
-                    Ok(e) => e,
-                    Err(message) => {
-                        // A continued branch that lost its cage balance on the new geometry: the
-                        // search for the other steady states, from the last ones.
-                        starts = saved;
-                        match (iteration > 0)
-                            .then(|| {
-                                self.solve_cage(
-                                    &current,
-                                    cage_speed,
-                                    &mut starts,
-                                    GlobalCheck::Discover,
-                                )
-                            })
-                        {
-                            Some(Ok(e)) => e,
-                            _ => {
-                                return fail(
-                                    current,
-                                    Termination::CageNotConverged,
-                                    message,
-                                    iteration,
-                                );
-                            }
+            let evaluation = match self.solve_cage(&current, cage_speed, &mut starts, first) {
+                Ok(e) => e,
+                Err(message) => {
+                    // A continued branch that lost its cage balance on the new geometry: the
+                    // search for the other steady states, from the last ones.
+                    starts = saved;
+                    match (iteration > 0).then(|| {
+                        self.solve_cage(&current, cage_speed, &mut starts, GlobalCheck::Discover)
+                    }) {
+                        Some(Ok(e)) => e,
+                        _ => {
+                            return fail(
+                                current,
+                                Termination::CageNotConverged,
+                                message,
+                                iteration,
+                            );
                         }
                     }
-                };
+                }
+            };
             let mut loading = self.tangential_loading(&current, &evaluation);
             // The first geometry carries no tangential loading: its residual is that of the
             // zero loading (at the produced cage speed).

@@ -35,8 +35,8 @@ mod solution;
 pub use ball_forces::{BallForceModel, BallForces, ContactForces, TribologyOptions};
 pub use hypothesis::{BallKinematics, BallStart, KinematicHypothesis, PocketRegime};
 
-pub use solution::{BallSolution, CageState, PowerLoss, QuasiDynamicSolution};
 pub use coupling::FIRST_PASS_QUADRATURE;
+pub use solution::{BallSolution, CageState, PowerLoss, QuasiDynamicSolution};
 
 use crate::cage::Cage;
 use crate::error::{Error, Param, Result};
