@@ -43,7 +43,7 @@
 //! the isothermal curvature of the heated stress (exact first derivatives).
 
 use super::{ContactPatch, FilmState, SurfaceVelocities, TractionResult};
-use crate::lubricant::shear::{StressDerivatives, heated_shear_stress};
+use crate::lubricant::shear::{StressDerivatives, asinh_positive, heated_shear_stress};
 use crate::lubricant::{Lubricant, ShearLaw, Viscosity};
 use nalgebra::{Matrix2, Matrix3x4, Matrix4, Vector2, Vector3, Vector4};
 use std::f64::consts::FRAC_PI_2;
@@ -263,7 +263,7 @@ pub fn integrate_with(
         centre_feature(
             &context,
             patch.max_pressure,
-            centre.0.hypot(centre.1),
+            (centre.0 * centre.0 + centre.1 * centre.1).sqrt(),
             &mut centred,
         );
     }
@@ -391,7 +391,7 @@ impl Cuts {
     }
 
     /// The parts of the rule: (start, signed length, grading width at the start; 0 for a plain
-    /// part) for [`map_node`].
+    /// part) for [`PieceMap`].
     fn pieces(&self, mut visit: impl FnMut(f64, f64, f64)) {
         let (cuts, n) = self.interior();
         let (lo, hi) = (self.lo, self.hi);
@@ -428,8 +428,9 @@ impl Cuts {
     fn nodes(&self, rule: &NodesAndWeights, scale: f64, mut visit: impl FnMut(f64, f64)) {
         let (nodes, weights) = rule;
         self.pieces(|start, length, grading| {
+            let map = PieceMap::new(start, length, grading);
             for (&u, &w) in nodes.iter().zip(weights) {
-                let (x, dx) = map_node(start, length, grading, u, w);
+                let (x, dx) = map.node(u, w);
                 visit(x, dx * scale);
             }
         });
@@ -501,26 +502,55 @@ fn centre_feature(context: &Context, peak: f64, speed: f64, cuts: &mut Cuts) {
     );
 }
 
-/// Node `u` ∈ [−1, 1] of weight `w` of a Gauss–Legendre rule mapped to the piece from `start`
-/// over `length` (signed): linearly, or graded towards `start` by x = start ± δ sinh t over the
-/// width δ = `grading` (the map of a feature of that width at the cut, e.g. a reversal of the
-/// sliding), t ∈ [0, asinh(|length|/δ)]. Returns (x, dx).
-#[inline]
-fn map_node(start: f64, length: f64, grading: f64, u: f64, w: f64) -> (f64, f64) {
-    let t = 0.5 * (u + 1.0);
-    if grading <= 0.0 || !grading.is_finite() {
-        return (start + length * t, 0.5 * length.abs() * w);
+/// The map of a Gauss–Legendre rule on [−1, 1] to the piece from `start` over `length`
+/// (signed): linearly, or graded towards `start` by x = start ± δ sinh t over the width
+/// δ = `grading` (the map of a feature of that width at the cut, e.g. a reversal of the
+/// sliding), t ∈ [0, asinh(|length|/δ)].
+#[derive(Clone, Copy, Debug)]
+struct PieceMap {
+    start: f64,
+    length: f64,
+    /// δ, or 0 for the linear map.
+    scale: f64,
+    /// asinh(|length|/δ).
+    top: f64,
+}
+
+impl PieceMap {
+    fn new(start: f64, length: f64, grading: f64) -> Self {
+        if grading <= 0.0 || !grading.is_finite() {
+            return Self {
+                start,
+                length,
+                scale: 0.0,
+                top: 0.0,
+            };
+        }
+        let scale = grading.max(MIN_GRADING * length.abs());
+        Self {
+            start,
+            length,
+            scale,
+            top: asinh_positive(length.abs() / scale),
+        }
     }
-    let scale = grading.max(MIN_GRADING * length.abs());
-    let top = (length.abs() / scale).asinh();
-    let s = t * top;
-    // sinh and cosh from one expm1: sinh s = (m + m/(1 + m))/2, cosh s = 1 + m²/(2(1 + m)).
-    let m = s.exp_m1();
-    let (sinh, cosh) = (0.5 * (m + m / (1.0 + m)), 1.0 + 0.5 * m * m / (1.0 + m));
-    (
-        start + length.signum() * scale * sinh,
-        scale * cosh * 0.5 * top * w,
-    )
+
+    /// Node `u` of weight `w`: (x, dx).
+    #[inline]
+    fn node(&self, u: f64, w: f64) -> (f64, f64) {
+        let t = 0.5 * (u + 1.0);
+        if self.scale == 0.0 {
+            return (self.start + self.length * t, 0.5 * self.length.abs() * w);
+        }
+        let s = t * self.top;
+        // sinh and cosh from one expm1: sinh s = (m + m/(1 + m))/2, cosh s = 1 + m²/(2(1 + m)).
+        let m = s.exp_m1();
+        let (sinh, cosh) = (0.5 * (m + m / (1.0 + m)), 1.0 + 0.5 * m * m / (1.0 + m));
+        (
+            self.start + self.length.signum() * self.scale * sinh,
+            self.scale * cosh * 0.5 * self.top * w,
+        )
+    }
 }
 
 /// The narrowest grading width relative to its piece.
@@ -718,7 +748,7 @@ impl Context<'_> {
         glass_features(
             self,
             self.patch.max_pressure,
-            centre.0.hypot(centre.1),
+            (centre.0 * centre.0 + centre.1 * centre.1).sqrt(),
             cuts,
         );
     }
@@ -883,7 +913,8 @@ impl Context<'_> {
                     marks.feature(phi, turn.max(f64::MIN_POSITIVE));
                 }
             }
-            let speed = pw.hypot(pt);
+            // √ rather than hypot (as at the nodes): speeds are far from over- or underflow.
+            let speed = (pw * pw + pt * pt).sqrt();
             glass_features(self, line_pressure, speed, &mut marks);
             beta = centre_blend(self, line_pressure);
             if beta > 0.0 {
