@@ -75,3 +75,34 @@ fn land_guided_35_mm_bearing_runs_near_rolling() {
         }
     }
 }
+
+/// A converged state far from rolling (cases/regression/4pcbb-random-outer-land.toml: the power
+/// minimisation ends with the cage at a few per cent of the ring speed) is never reported
+/// silently: with |cage slip| above 20 % its report carries the high-slip note, and under
+/// equilibrium the same bearing runs close to rolling (|cage slip| < 5 %) without the note.
+#[test]
+fn a_high_slip_state_is_flagged() {
+    use raceway::quasi_dynamic::KinematicHypothesis;
+    use raceway_case::report::{HIGH_CAGE_SLIP, Report};
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases/regression/4pcbb-random-outer-land.toml");
+    let case = SweepCase::read(&path)
+        .expect("readable")
+        .case_with(&[])
+        .expect("valid case");
+    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
+    let note = |r: &Report| r.diagnostics.iter().any(|d| d.contains("high-slip state"));
+    let s = p.solve(&case.solver);
+    let report = Report::quasi_dynamic(&case, &s);
+    if s.status.converged() && s.cage_slip.abs() > HIGH_CAGE_SLIP {
+        assert!(note(&report), "{:?}", report.diagnostics);
+    } else {
+        assert!(!note(&report));
+    }
+    let mut options = *p.options();
+    options.hypothesis = KinematicHypothesis::Equilibrium;
+    let eq = p.with_options(options).expect("valid").solve(&case.solver);
+    assert!(eq.status.converged(), "{:?}", eq.status);
+    assert!(eq.cage_slip.abs() < 0.05, "cage slip {}", eq.cage_slip);
+    assert!(!note(&Report::quasi_dynamic(&case, &eq)));
+}

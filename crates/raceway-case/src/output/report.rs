@@ -603,6 +603,21 @@ impl Report {
             energy_balance_error: solution.energy_balance_error,
             coupling_iterations: solution.status.iterations,
         });
+        if solution.status.converged() && solution.cage_slip.abs() > HIGH_CAGE_SLIP {
+            report.diagnostics.push(format!(
+                "the kinematics converged on a high-slip state: cage slip {:+.1} % against the balls' own rolling, skidding {:+.1} % (ω_c/ω_i = {:.4} against {:.4} in race control); every balance holds, but such a state is a branch of the {} model rather than a likely operating state: compare kinematics = \"equilibrium\" (docs/model.md §8.4)",
+                100.0 * solution.cage_slip,
+                100.0 * solution.skidding,
+                ratio(solution.cage_speed),
+                ratio(solution.pure_rolling_cage_speed),
+                solution.hypothesis
+            ));
+        }
         report
     }
 }
+
+/// |cage slip| above which a converged state is flagged (a diagnostic note): 20 %, beyond the
+/// slip measured on lubricated ball bearings even at light load and high speed (a few per cent
+/// on the NASA rigs, TP-1732 and TP-2275; up to ~10 % in Harris' high-speed skidding tests).
+pub const HIGH_CAGE_SLIP: f64 = 0.2;

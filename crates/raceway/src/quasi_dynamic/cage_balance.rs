@@ -360,7 +360,7 @@ impl QuasiDynamicProblem {
 
     /// The dissipation of the balls (contacts, pocket, drag) and the land of an evaluation
     /// \[W\] (the steady states are compared by it).
-    fn bearing_power(&self, e: &CageEvaluation) -> f64 {
+    pub(super) fn bearing_power(&self, e: &CageEvaluation) -> f64 {
         let speeds = self.quasi_static.speeds();
         let guide = match self.cage.guidance {
             CageGuidance::InnerRing => speeds.inner,

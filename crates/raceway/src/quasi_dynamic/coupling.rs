@@ -154,6 +154,7 @@ impl QuasiDynamicProblem {
         };
         let mut relaxation: f64 = 1.0;
         let mut last_residual = f64::INFINITY;
+        let mut final_check = false;
         let tolerance = self.options.coupling_tolerance;
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for once per operating point, on the first
@@ -164,7 +165,7 @@ impl QuasiDynamicProblem {
             } else {
                 GlobalCheck::None
             };
-            let evaluation = match self.solve_cage(&current, cage_speed, &mut starts, first) {
+            let mut evaluation = match self.solve_cage(&current, cage_speed, &mut starts, first) {
                 Ok(e) => e,
                 Err(message) => {
                     // A continued branch that lost its cage balance on the new geometry: the
@@ -185,19 +186,46 @@ impl QuasiDynamicProblem {
                     }
                 }
             };
-            let mut loading = self.tangential_loading(&current, &evaluation);
-            // The first geometry carries no tangential loading: its residual is that of the
-            // zero loading (at the produced cage speed).
-            let residual = match &imposed {
-                Some(old) => coupling_residual(&current, old, &loading),
-                None => {
-                    let zero = TangentialLoading {
-                        cage_speed: loading.cage_speed,
-                        balls: vec![ImposedBall::default(); loading.balls.len()],
-                    };
-                    coupling_residual(&current, &zero, &loading)
-                }
+            // The loading the kinematics produce and its coupling residual. The first geometry
+            // carries no tangential loading: its residual is that of the zero loading (at the
+            // produced cage speed).
+            let measure = |evaluation: &CageEvaluation| {
+                let loading = self.tangential_loading(&current, evaluation);
+                let residual = match &imposed {
+                    Some(old) => coupling_residual(&current, old, &loading),
+                    None => {
+                        let zero = TangentialLoading {
+                            cage_speed: loading.cage_speed,
+                            balls: vec![ImposedBall::default(); loading.balls.len()],
+                        };
+                        coupling_residual(&current, &zero, &loading)
+                    }
+                };
+                (loading, residual)
             };
+            let (mut loading, mut residual) = measure(&evaluation);
+            if residual <= tolerance
+                && iteration > 0
+                && self.options.hypothesis == KinematicHypothesis::PowerMinimisation
+                && !final_check
+            {
+                // The coupled state continues the branches chosen on the first geometry: on
+                // the final one the other minima met are checked again, and the coupling goes
+                // on from a state of lower power if there is one.
+                final_check = true;
+                let mut other_starts = starts.clone();
+                if let Ok(other) = self.solve_cage(
+                    &current,
+                    evaluation.cage_speed,
+                    &mut other_starts,
+                    GlobalCheck::Known,
+                ) && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
+                {
+                    evaluation = other;
+                    starts = other_starts;
+                    (loading, residual) = measure(&evaluation);
+                }
+            }
             if residual <= tolerance {
                 let status = Outcome::converged_after(iteration, residual, tolerance);
                 return solution::assemble(
