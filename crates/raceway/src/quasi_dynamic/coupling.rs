@@ -33,11 +33,12 @@ pub const FIRST_PASS_QUADRATURE: Quadrature = Quadrature::split(6, 4);
 
 impl QuasiDynamicProblem {
     /// One operating point (docs/model.md §8.5). Without a neighbour to start from, the search
-    /// (cage root, branch jumps, global minima, coupling) is first run with the coarse
-    /// [`FIRST_PASS_QUADRATURE`], and the problem's own rule then continues from that state:
-    /// every reported quantity comes from the second pass, converged to the same tolerances as
-    /// a cold solve (the first pass only supplies the start). When either pass fails, the cold
-    /// solve with the problem's rule is run as before.
+    /// (cage root, branch jumps, coupling) is first run with the coarse
+    /// [`FIRST_PASS_QUADRATURE`], and the problem's own rule then continues from that state,
+    /// with the search for the other steady states at its cage root: every reported quantity
+    /// comes from the second pass, converged to the same tolerances as a single-pass solve (the
+    /// first pass only supplies the start). When either pass fails, the single-pass solve with
+    /// the problem's rule is run.
     pub(super) fn solve_with(
         &self,
         solver: &SolverOptions,
@@ -46,11 +47,12 @@ impl QuasiDynamicProblem {
         if previous.is_none()
             && let Some(first) = self.first_pass()
         {
-            let start = first.solve_coupled(solver, None, GlobalCheck::Discover);
+            // The first pass follows the branches from race control (the coarse rule's ball
+            // problems are rougher, and a multi-start search with it costs more than with the
+            // case's rule); the second searches the other steady states at its cage root.
+            let start = first.solve_coupled(solver, None, GlobalCheck::Known);
             if start.status.converged() {
-                // The first pass has searched the other steady states: the second revisits
-                // the minima it found.
-                let continued = self.solve_coupled(solver, Some(&start), GlobalCheck::Known);
+                let continued = self.solve_coupled(solver, Some(&start), GlobalCheck::Discover);
                 if continued.status.converged() {
                     return continued;
                 }
@@ -114,7 +116,10 @@ impl QuasiDynamicProblem {
             None => race_control
                 .balls
                 .iter()
-                .map(|b| BallForceModel::start(b).into())
+                .map(|b| BallStart {
+                    discover: check == GlobalCheck::Discover,
+                    ..BallForceModel::start(b).into()
+                })
                 .collect(),
         };
         if self.options.hypothesis == KinematicHypothesis::RaceControl {

@@ -937,9 +937,9 @@ pub(super) fn solve(ball: &BallForceModel, cage_speed: f64, start: BallStart) ->
             fallback = Some(m);
         }
     }
-    if found.is_empty() && !start.global {
-        // A warm start that found no valid minimum (it may have been carried into another
-        // basin): the global search.
+    if found.is_empty() && !(start.global && start.discover) {
+        // A warm start (or a search of the known minima only) that found no valid minimum
+        // (it may have been carried into another basin): the global search.
         let mut k = solve(
             ball,
             cage_speed,
