@@ -182,30 +182,6 @@ fn without_negative_zeros(text: &str) -> String {
     out
 }
 
-#[cfg(test)]
-mod tests {
-    use super::without_negative_zeros;
-
-    /// Negative zeros lose their sign, columns keep their width, real negatives are kept.
-    #[test]
-    fn negative_zeros_are_written_as_zero() {
-        assert_eq!(
-            without_negative_zeros("radial y -0.000 µm, z -0.0001 µm, F_y -0.0 N"),
-            "radial y 0.000 µm, z -0.0001 µm, F_y 0.0 N"
-        );
-        assert_eq!(
-            without_negative_zeros("   -2.01  -0.000   -0.110"),
-            "   -2.01   0.000   -0.110"
-        );
-        assert_eq!(without_negative_zeros("k -0.00e0 x"), "k 0.00e0 x");
-        assert_eq!(
-            without_negative_zeros("a-0.0 (-0.5) -10.0"),
-            "a-0.0 (-0.5) -10.0"
-        );
-        assert_eq!(without_negative_zeros("(-0.0)\n-0.0 x"), "(0.0)\n 0.0 x");
-    }
-}
-
 /// The lubricant at the inlet and the film of every loaded contact.
 fn render_films(s: &mut String, r: &Report) {
     let Some(l) = &r.lubricant else { return };
@@ -455,4 +431,28 @@ fn contact_cells(c: &ContactReport) -> String {
         "{:>2} {:>9.1} {:>7.2} {:>8.3} {:>13} {:>8.0} {:>6}",
         c.id, c.load_n, c.contact_angle_deg, c.deflection_um, ellipse, c.max_pressure_mpa, trunc
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::without_negative_zeros;
+
+    /// Negative zeros lose their sign, columns keep their width, real negatives are kept.
+    #[test]
+    fn negative_zeros_are_written_as_zero() {
+        assert_eq!(
+            without_negative_zeros("radial y -0.000 µm, z -0.0001 µm, F_y -0.0 N"),
+            "radial y 0.000 µm, z -0.0001 µm, F_y 0.0 N"
+        );
+        assert_eq!(
+            without_negative_zeros("   -2.01  -0.000   -0.110"),
+            "   -2.01   0.000   -0.110"
+        );
+        assert_eq!(without_negative_zeros("k -0.00e0 x"), "k 0.00e0 x");
+        assert_eq!(
+            without_negative_zeros("a-0.0 (-0.5) -10.0"),
+            "a-0.0 (-0.5) -10.0"
+        );
+        assert_eq!(without_negative_zeros("(-0.0)\n-0.0 x"), "(0.0)\n 0.0 x");
+    }
 }
