@@ -160,6 +160,7 @@ impl QuasiDynamicProblem {
         let mut relaxation: f64 = 1.0;
         let mut last_residual = f64::INFINITY;
         let mut final_check = false;
+        let mut falling = 0;
         let tolerance = self.options.coupling_tolerance;
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for once per operating point, on the first
@@ -243,8 +244,23 @@ impl QuasiDynamicProblem {
                     status,
                 );
             }
+            // Under-relaxed while the residual does not fall by 0.7 per iteration (a cycle
+            // between branches, e.g. a ball changing minimum); once relaxed, a residual that
+            // grows halves the step again, and two iterations in a row whose residual fell, but
+            // by less than 0.7, double it (on the new branch a step of 1/16 would crawl: 0.94
+            // per iteration on the 4PCBB-1234 at 1 000 rpm). Doubling on faster falls makes
+            // that case cycle again.
             if residual.is_finite() && residual > 0.7 * last_residual {
-                relaxation = (0.5 * relaxation).max(1.0 / 16.0);
+                if residual < last_residual && relaxation < 1.0 {
+                    falling += 1;
+                } else {
+                    relaxation = (0.5 * relaxation).max(1.0 / 16.0);
+                    falling = 0;
+                }
+                if falling >= 2 {
+                    relaxation = (2.0 * relaxation).min(1.0);
+                    falling = 0;
+                }
             }
             last_residual = residual;
             if let Some(old) = &imposed {
