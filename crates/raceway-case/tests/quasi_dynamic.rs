@@ -399,10 +399,11 @@ fn a_failed_analysis_reports_its_own_termination() {
     assert!(json["kinematics"]["coupling_change"].is_null());
 }
 
-/// The first pass of a cold solve (docs/model.md §8.5) only supplies the start: the result
-/// equals the single-pass solve with the case's own rule to the coupling tolerance (10⁻⁴ of the
-/// loads and of ω_c; the two converge on the same state from different sides, so the cage speed
-/// and the losses agree to that order), under both hypotheses, on the two paper bearings.
+/// The first pass of a cold solve (docs/model.md §8.5; equilibrium hypothesis) only supplies
+/// the start: the result equals the single-pass solve with the case's own rule to the coupling
+/// tolerance (10⁻⁴ of the loads and of ω_c; the two converge on the same state from different
+/// sides, so the cage speed and the losses agree to that order), on the two paper bearings.
+/// Power minimisation has no first pass: its solve is the single pass.
 #[test]
 fn first_pass_does_not_change_the_result() {
     let cases = [
@@ -411,10 +412,7 @@ fn first_pass_does_not_change_the_result() {
     ];
     for (name, rpm, fx) in cases {
         let case = paper(name);
-        for hypothesis in [
-            KinematicHypothesis::Equilibrium,
-            KinematicHypothesis::PowerMinimisation,
-        ] {
+        for hypothesis in [KinematicHypothesis::Equilibrium] {
             let p = with(at(&case, rpm, fx), |o| o.hypothesis = hypothesis);
             let two = solve(&case, &p);
             let one = p.solve_single_pass(&case.solver);

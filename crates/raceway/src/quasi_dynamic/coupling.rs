@@ -32,13 +32,12 @@ use nalgebra::Vector3;
 pub const FIRST_PASS_QUADRATURE: Quadrature = Quadrature::split(6, 4);
 
 impl QuasiDynamicProblem {
-    /// One operating point (docs/model.md §8.5). Without a neighbour to start from, the search
-    /// (cage root, branch jumps, coupling) is first run with the coarse
-    /// [`FIRST_PASS_QUADRATURE`], and the problem's own rule then continues from that state,
-    /// with the search for the other steady states at its cage root: every reported quantity
-    /// comes from the second pass, converged to the same tolerances as a single-pass solve (the
-    /// first pass only supplies the start). When either pass fails, the single-pass solve with
-    /// the problem's rule is run.
+    /// One operating point (docs/model.md §8.5). Without a neighbour to start from (and under
+    /// equilibrium, see [`Self::first_pass`]), the search (cage root, branch jumps, coupling) is
+    /// first run with the coarse [`FIRST_PASS_QUADRATURE`], and the problem's own rule then
+    /// continues from that state: every reported quantity comes from the second pass, converged
+    /// to the same tolerances as a single-pass solve (the first pass only supplies the start).
+    /// When either pass fails, the single-pass solve with the problem's rule is run.
     pub(super) fn solve_with(
         &self,
         solver: &SolverOptions,
@@ -61,14 +60,17 @@ impl QuasiDynamicProblem {
         self.solve_coupled(solver, previous, GlobalCheck::Discover)
     }
 
-    /// The problem with the first-pass rule, when a first pass applies: a kinematic hypothesis
-    /// to solve and a split rule finer than the first pass's.
+    /// The problem with the first-pass rule, when a first pass applies: the equilibrium
+    /// hypothesis and a split rule finer than the first pass's. Under power minimisation the
+    /// coarse rule's ball problems are rougher: on the hard cases (the combined-load
+    /// 4PCBB-1234, the pure thrust at 1 000 rpm) its pass fails and costs 2–3 s on top of the
+    /// single pass, more than it saves on the easy ones (docs/model.md §8.5).
     fn first_pass(&self) -> Option<Self> {
         let rule = self.options.tribology.quadrature;
         let finer = rule.scheme == QuadratureScheme::Split
             && rule.transverse * rule.rolling
                 > FIRST_PASS_QUADRATURE.transverse * FIRST_PASS_QUADRATURE.rolling;
-        if self.options.hypothesis == KinematicHypothesis::RaceControl || !finer {
+        if self.options.hypothesis != KinematicHypothesis::Equilibrium || !finer {
             return None;
         }
         let mut options = self.options;

@@ -146,7 +146,7 @@ impl QuasiDynamicProblem {
         Self::new(self.quasi_static, self.cage, options)
     }
 
-    /// Solves from the quasi-static start (a first pass with the coarse
+    /// Solves from the quasi-static start (under equilibrium, a first pass with the coarse
     /// [`FIRST_PASS_QUADRATURE`] supplies the start of the problem's own rule; docs/model.md
     /// §8.5).
     pub fn solve(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
