@@ -3,17 +3,23 @@
 //! the old cage solve and power minimisation showed, and what must hold instead.
 
 use raceway::quasi_dynamic::QuasiDynamicSolution;
+use raceway_case::Case;
 use raceway_case::sweep::SweepCase;
 use std::path::Path;
 
-fn solve(file: &str, values: &[(&str, f64)]) -> QuasiDynamicSolution {
+/// The regression case `file` with `values` set.
+fn case(file: &str, values: &[(&str, f64)]) -> Case {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../cases/regression")
         .join(file);
-    let case = SweepCase::read(&path)
+    SweepCase::read(&path)
         .expect("readable")
         .case_with(values)
-        .expect("valid case");
+        .expect("valid case")
+}
+
+fn solve(file: &str, values: &[(&str, f64)]) -> QuasiDynamicSolution {
+    let case = case(file, values);
     let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
     p.solve(&case.solver)
 }
@@ -84,12 +90,7 @@ fn land_guided_35_mm_bearing_runs_near_rolling() {
 fn a_high_slip_state_is_flagged() {
     use raceway::quasi_dynamic::KinematicHypothesis;
     use raceway_case::report::{HIGH_CAGE_SLIP, Report};
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../cases/regression/4pcbb-random-outer-land.toml");
-    let case = SweepCase::read(&path)
-        .expect("readable")
-        .case_with(&[])
-        .expect("valid case");
+    let case = case("4pcbb-random-outer-land.toml", &[]);
     let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
     let note = |r: &Report| r.diagnostics.iter().any(|d| d.contains("high-slip state"));
     let s = p.solve(&case.solver);

@@ -3,8 +3,9 @@
 //! II with the parameters of data/lubricants/mobil-jet-ii.toml.
 #![allow(dead_code)]
 
+use raceway::film::{Lubrication, ThermalReduction};
 use raceway::lubricant::{Density, Houpert, Lubricant, ShearModel, ViscosityModel, WlfYasutomi};
-use raceway::{Bearing, GeometrySpec, Material};
+use raceway::{Bearing, GeometrySpec, Material, Speeds};
 
 pub fn four_point_1234() -> Bearing {
     let steel = Material::aisi_52100();
@@ -40,4 +41,26 @@ pub fn mobil_jet_ii() -> Lubricant {
         0.1,
     )
     .expect("lubricant")
+}
+
+/// The paper's operating point of the 4PCBB-1234 benches: inner ring at 10 000 rpm.
+pub fn speeds_10000_rpm() -> Speeds {
+    Speeds {
+        inner: 10_000.0 * std::f64::consts::PI / 30.0,
+        outer: 0.0,
+    }
+}
+
+/// Table 1 lubrication: Mobil Jet II at 120 °C, 3 l/h, RMS roughness 0.15/0.05 µm, Gupta's
+/// inlet shear heating.
+pub fn table1_lubrication() -> Lubrication {
+    Lubrication::new(
+        mobil_jet_ii(),
+        393.15,
+        3.0 / 3.6e6,
+        0.15e-6,
+        0.05e-6,
+        ThermalReduction::Gupta,
+    )
+    .expect("lubrication")
 }

@@ -5,29 +5,16 @@
 #[path = "common.rs"]
 mod common;
 
-use common::{four_point_1234, mobil_jet_ii};
+use common::{four_point_1234, speeds_10000_rpm, table1_lubrication};
 use criterion::{Criterion, criterion_group, criterion_main};
 use raceway::cage::{Cage, CageGuidance, JournalModel, ShortJournal};
-use raceway::film::Lubrication;
-use raceway::film::ThermalReduction;
 use raceway::quasi_dynamic::KinematicHypothesis;
 use raceway::quasi_dynamic::{QuasiDynamicOptions, QuasiDynamicProblem};
-use raceway::{LoadCase, ModelOptions, QuasiStaticProblem, SolverOptions, Speeds};
+use raceway::{LoadCase, ModelOptions, QuasiStaticProblem, SolverOptions};
 
 fn problem(loads: [f64; 5], hypothesis: KinematicHypothesis) -> QuasiDynamicProblem {
-    let speeds = Speeds {
-        inner: 10_000.0 * std::f64::consts::PI / 30.0,
-        outer: 0.0,
-    };
-    let lubrication = Lubrication::new(
-        mobil_jet_ii(),
-        393.15,
-        3.0 / 3.6e6,
-        0.15e-6,
-        0.05e-6,
-        ThermalReduction::Gupta,
-    )
-    .expect("lubrication");
+    let speeds = speeds_10000_rpm();
+    let lubrication = table1_lubrication();
     let qs = QuasiStaticProblem::new(
         four_point_1234(),
         speeds,

@@ -6,28 +6,16 @@ use criterion::{Criterion, criterion_group, criterion_main};
 #[path = "common.rs"]
 mod common;
 
-use common::{four_point_1234, mobil_jet_ii};
+use common::{four_point_1234, speeds_10000_rpm, table1_lubrication};
 use raceway::clearance::{self, BearingDimensions, Mounting, Part, Temperatures};
-use raceway::film::{Lubrication, ThermalReduction};
 use raceway::rating::{self, RatingOptions};
 use raceway::{Bearing, GeometrySpec, LoadCase, Material, ModelOptions, QuasiStaticProblem};
 use raceway::{SolverOptions, Speeds};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
-    let speeds = Speeds {
-        inner: 10_000.0 * std::f64::consts::PI / 30.0,
-        outer: 0.0,
-    };
-    let lubrication = Lubrication::new(
-        mobil_jet_ii(),
-        393.15,
-        3.0 / 3.6e6,
-        0.15e-6,
-        0.05e-6,
-        ThermalReduction::default(),
-    )
-    .expect("lubrication");
+    let speeds = speeds_10000_rpm();
+    let lubrication = table1_lubrication();
     let problem = QuasiStaticProblem::new(
         four_point_1234(),
         speeds,

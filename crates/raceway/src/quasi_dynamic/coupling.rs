@@ -46,9 +46,8 @@ impl QuasiDynamicProblem {
         if previous.is_none()
             && let Some(first) = self.first_pass()
         {
-            // The first pass follows the branches from race control (the coarse rule's ball
-            // problems are rougher, and a multi-start search with it costs more than with the
-            // case's rule); the second searches the other steady states at its cage root.
+            // (Equilibrium has no other steady states to search: the checks are for power
+            // minimisation, which has no first pass.)
             let start = first.solve_coupled(solver, None, GlobalCheck::Known);
             if start.status.converged() {
                 let continued = self.solve_coupled(solver, Some(&start), GlobalCheck::Discover);
