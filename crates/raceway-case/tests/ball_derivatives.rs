@@ -104,3 +104,52 @@ fn derivatives_of_a_fixed_rule_are_exact() {
 fn derivatives_of_the_default_rule_follow_the_values() {
     check(Quadrature::DEFAULT, 5e-2, 0.15, 1e-2);
 }
+
+/// The values of an evaluation do not depend on the derivatives asked for: the power
+/// minimisation's restorations evaluate a predicted last point with the Hessians at once and
+/// keep it, which changes no number only if the values of a second-order, a first-order and
+/// a values-only evaluation are the same bits. Checked on every ball of the 4PCBB-1234 at
+/// 10 000 rpm (two, three or four loaded contacts), at rotation vectors around the minimum,
+/// with the default split rule (nodes placed from the kinematics) and a tensor rule.
+#[test]
+fn values_do_not_depend_on_the_order_of_derivatives() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/4pcbb-1234.toml");
+    let case = read_case(&path).expect("case");
+    let p = case.quasi_dynamic().cloned().expect("qd");
+    for quadrature in [Quadrature::DEFAULT, Quadrature::tensor(10, 8)] {
+        let mut options = *p.options();
+        options.tribology.quadrature = quadrature;
+        let p = p.clone().with_options(options).expect("valid options");
+        let qs = p.quasi_static().solve(&case.solver);
+        let w_c = qs.cage_speed;
+        let mut compared = 0;
+        for ball in p.ball_models(&qs).iter().filter(|b| b.is_loaded()) {
+            for omega in [
+                Vector3::new(-3574.18, 2090.40, 0.025),
+                Vector3::new(-4598.85, 622.33, -0.0027),
+            ] {
+                let values = |order| {
+                    let (forces, f) = ball.functions(&omega, w_c, order);
+                    [
+                        f.power.re,
+                        f.axial_moment.re,
+                        f.cage_force.re,
+                        forces.power,
+                        forces.total_moment().x,
+                        forces.total_moment().y,
+                        forces.total_moment().z,
+                    ]
+                };
+                let v = values(Order::Values);
+                for order in [Order::First, Order::Second] {
+                    let w = values(order);
+                    for (a, b) in v.iter().zip(&w) {
+                        assert_eq!(a.to_bits(), b.to_bits(), "{order:?}: {a:e} against {b:e}");
+                    }
+                }
+                compared += 1;
+            }
+        }
+        assert!(compared >= 2, "no loaded ball compared");
+    }
+}

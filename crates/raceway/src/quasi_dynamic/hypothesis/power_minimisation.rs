@@ -331,15 +331,18 @@ fn along_ray(
     }
     let e = omega / g;
     let mut p = point_to(ball, omega, cage_speed, regime, Order::First);
+    let mut order = Order::First;
     // The last magnitudes with q > 0 and q < 0.
     let (mut above, mut below): (Option<f64>, Option<f64>) = (None, None);
+    let mut last_q: Option<f64> = None;
     for _ in 0..40 {
         let q = p.axial.re;
         if !q.is_finite() {
             return None;
         }
-        if q.abs() <= scales.moment * g {
-            return Some(point(ball, p.omega, cage_speed, regime));
+        let tolerance = scales.moment * g;
+        if q.abs() <= tolerance {
+            return Some(with_hessians(ball, p, order, cage_speed, regime));
         }
         if q > 0.0 {
             above = Some(g);
@@ -363,12 +366,39 @@ fn along_ray(
             _ => g / 1.2,
         };
         if (next - g).abs() <= 1e-15 * g {
-            return Some(point(ball, p.omega, cage_speed, regime));
+            return Some(with_hessians(ball, p, order, cage_speed, regime));
         }
+        // The next point with the Hessians when Newton's quadratic convergence,
+        // |q₊| ≈ |q|³/|q₋|², puts it within the tolerance: it is then the result.
+        order = match last_q {
+            Some(qp) if (q / qp).abs() < 0.5 && (q / qp).powi(2) * q.abs() < 0.1 * tolerance => {
+                Order::Second
+            }
+            _ => Order::First,
+        };
+        last_q = Some(q);
         g = next;
-        p = point_to(ball, e * g, cage_speed, regime, Order::First);
+        p = point_to(ball, e * g, cage_speed, regime, order);
     }
     None
+}
+
+/// `p` (evaluated to `order`) with the Hessians: as it is when it has them, else evaluated
+/// again. The values do not depend on the order evaluated (the same sums), so predicting
+/// the last point of a restoration and evaluating it with the Hessians at once changes no
+/// number; it saves an evaluation per restoration.
+fn with_hessians(
+    ball: &BallForceModel,
+    p: Point,
+    order: Order,
+    cage_speed: f64,
+    regime: Regime,
+) -> Point {
+    if order == Order::Second {
+        p
+    } else {
+        point(ball, p.omega, cage_speed, regime)
+    }
 }
 
 /// Gauss–Newton on (q, F) = 0 in the normal space of their gradients, with backtracking on the
@@ -381,13 +411,15 @@ fn normal_newton(
 ) -> Option<Point> {
     let regime = Regime::Floating;
     let mut p = point_to(ball, omega, cage_speed, regime, Order::First);
+    let mut order = Order::First;
+    let mut last_violation: Option<f64> = None;
     for _ in 0..30 {
         let violation = scales.violation(&p, regime);
         if !violation.is_finite() {
             return None;
         }
         if violation <= 1.0 {
-            return Some(point(ball, p.omega, cage_speed, regime));
+            return Some(with_hessians(ball, p, order, cage_speed, regime));
         }
         let a1 = g3(&p.axial);
         let a2 = g3(&p.cage_force);
@@ -399,12 +431,30 @@ fn normal_newton(
         if step.norm() > cap {
             step *= cap / step.norm();
         }
+        // The full step (usually taken) is evaluated with the gradients, or with the
+        // Hessians when the last fall of the violation, repeated quadratically, ends within
+        // the tolerance; shorter trials with values only, the accepted one again with the
+        // gradients.
+        let full = match last_violation {
+            Some(vp) if violation < 0.5 * vp && violation * (violation / vp).powi(2) < 0.1 => {
+                Order::Second
+            }
+            _ => Order::First,
+        };
+        last_violation = Some(violation);
         let mut accepted = false;
         let mut t = 1.0;
-        for _ in 0..12 {
-            let trial = point_to(ball, p.omega + step * t, cage_speed, regime, Order::Values);
+        for attempt in 0..12 {
+            let trial_order = if attempt == 0 { full } else { Order::Values };
+            let trial = point_to(ball, p.omega + step * t, cage_speed, regime, trial_order);
             if scales.violation(&trial, regime) < violation {
-                p = point_to(ball, trial.omega, cage_speed, regime, Order::First);
+                if attempt == 0 {
+                    p = trial;
+                    order = full;
+                } else {
+                    p = point_to(ball, trial.omega, cage_speed, regime, Order::First);
+                    order = Order::First;
+                }
                 accepted = true;
                 break;
             }
