@@ -6,7 +6,8 @@ each range, and gather in order. Any ``dask.distributed.Client`` works: a ``Loca
 a laptop, ``dask_jobqueue.SLURMCluster`` on an HPC system, ``dask_kubernetes`` on a cloud
 (see the README). ``client`` may also be a ``concurrent.futures.Executor`` (e.g.
 ``ProcessPoolExecutor``) or a pool with ``starmap`` (``multiprocessing.Pool``, and with the
-same interface ``ray.util.multiprocessing.Pool``, which is not tested here). Workers need the
+same interface ``ray.util.multiprocessing.Pool``: tested where Ray is installed, checked with
+Ray 2.61.0; the CI environment has no Ray and skips that test). Workers need the
 same ``raceway`` package installed; case files that name other files
 (``[lubricant] file = ...``) need those files at the same path on the workers.
 """

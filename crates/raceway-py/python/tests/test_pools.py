@@ -1,6 +1,6 @@
 """Studies on process pools other than Dask: a ``concurrent.futures`` executor and a
-``multiprocessing`` pool (the interface of ``ray.util.multiprocessing.Pool``) give the serial
-numbers, split the same way as on a Dask cluster."""
+``multiprocessing`` pool, and Ray's pool of the same interface (where Ray is installed) give
+the serial numbers, split the same way as on a Dask cluster."""
 
 from __future__ import annotations
 
@@ -53,6 +53,27 @@ def test_map_cases_on_an_executor(qs_case):
         spread = raceway.distributed.map_cases(cases, executor, chunk_size=5)
     assert [r.to_dict() for r in spread] == [r.to_dict() for r in local]
     assert [r.converged for r in spread] == [True] * 12 + [False]
+
+
+def test_a_ray_pool_gives_the_serial_study(qs_case):
+    """``ray.util.multiprocessing.Pool`` (run where Ray is installed; the test machine's
+    environment has no Ray, so there it is skipped; checked with Ray 2.61.0)."""
+    ray = pytest.importorskip("ray")
+    from ray.util.multiprocessing import Pool
+
+    serial = raceway.sweep(qs_case, grid(), parallel=False)
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        pool = Pool(2)
+        assert raceway.distributed.worker_count(pool) == 2
+        assert_same(serial, raceway.sweep(qs_case, grid(), client=pool))
+        cases = [qs_case.with_values({"operating.inner_speed_rpm": 1000.0 * k}) for k in range(1, 7)]
+        local = raceway.distributed.map_cases(cases)
+        spread = raceway.distributed.map_cases(cases, pool, chunk_size=4)
+        assert [r.to_dict() for r in spread] == [r.to_dict() for r in local]
+        pool.close()
+    finally:
+        ray.shutdown()
 
 
 def test_a_client_without_the_interface_is_refused(qs_case):
