@@ -446,3 +446,76 @@ fn first_pass_does_not_change_the_result() {
         }
     }
 }
+
+/// A converged state is a coupled one, checked from the reported quantities: on the final
+/// quasi-static geometry every ball was held by the in-plane tangential forces its own
+/// kinematics produce, and by the centrifugal force at the cage speed it reports. For each
+/// loaded contact the friction the quasi-static equilibrium carried, f along t = e_t × n,
+/// i.e. (−f n_r, f n_x) on the ball, equals the in-plane part (axial, radial) of the contact's
+/// traction force F_L + F_A from the kinematics; and the ball's centrifugal force is
+/// m (d_m/2) ω_c². Tolerances: the coupling tolerance (10⁻⁴ of the largest contact load, and
+/// of the cage speed) doubled, for the last relaxed step. Under power minimisation at speed the
+/// balls leave the gyroscopic moment unbalanced and produce almost no in-plane traction, while
+/// the race-control geometry the coupling starts from carries Jones's gyroscopic friction
+/// (36 N on a controlling contact of 909 N at 6 000 rpm): a state accepted on that geometry
+/// fails this test (the defect it was written for).
+#[test]
+fn the_coupled_geometry_carries_the_loading_of_its_kinematics() {
+    let case = paper("4pcbb-1234.toml");
+    for hypothesis in [
+        KinematicHypothesis::PowerMinimisation,
+        KinematicHypothesis::Equilibrium,
+    ] {
+        for rpm in [6_000.0, 20_000.0] {
+            let p = with(at(&case, rpm, 10_000.0), |o| o.hypothesis = hypothesis);
+            let s = solve(&case, &p);
+            let bearing = p.quasi_static().bearing();
+            let largest = s
+                .quasi_static
+                .balls
+                .iter()
+                .flat_map(|b| b.contacts.iter().map(|c| c.load))
+                .fold(0.0, f64::max);
+            let mut compared = 0;
+            for (qs_ball, ball) in s.quasi_static.balls.iter().zip(&s.balls) {
+                assert_eq!(qs_ball.index, ball.index);
+                let centrifugal =
+                    bearing.ball_mass() * bearing.pitch_diameter() / 2.0 * s.cage_speed.powi(2);
+                assert!(
+                    (qs_ball.centrifugal_force / centrifugal - 1.0).abs() < 2e-4,
+                    "{hypothesis:?} {rpm} rpm ball {}: centrifugal {} N against m r ω_c² = {centrifugal} N",
+                    ball.index,
+                    qs_ball.centrifugal_force
+                );
+                for c in qs_ball
+                    .contacts
+                    .iter()
+                    .filter(|c| c.load > 0.0 && !c.resting)
+                {
+                    let [n_x, n_r] = c.normal;
+                    let held = [-c.gyroscopic_friction * n_r, c.gyroscopic_friction * n_x];
+                    let produced =
+                        ball.contacts
+                            .iter()
+                            .find(|k| k.id == c.id)
+                            .map_or([0.0, 0.0], |k| {
+                                let f = k.traction.force();
+                                [f.x, f.y]
+                            });
+                    for axis in 0..2 {
+                        assert!(
+                            (held[axis] - produced[axis]).abs() <= 2e-4 * largest,
+                            "{hypothesis:?} {rpm} rpm ball {} contact {}: the geometry was solved with {:?} N, the kinematics produce {:?} N",
+                            ball.index,
+                            c.id,
+                            held,
+                            produced
+                        );
+                    }
+                    compared += 1;
+                }
+            }
+            assert!(compared >= 40, "{compared} contacts compared");
+        }
+    }
+}

@@ -193,20 +193,15 @@ impl QuasiDynamicProblem {
                     }
                 }
             };
-            // The loading the kinematics produce and its coupling residual. The first geometry
-            // carries no tangential loading: its residual is that of the zero loading (at the
-            // produced cage speed).
+            // The loading the kinematics produce and its coupling residual against the loading
+            // the current geometry was solved with; the race-control geometry's own is its
+            // gyroscopic friction and the centrifugal force at race-control speed (a first
+            // geometry is accepted only if the kinematics reproduce those).
             let measure = |evaluation: &CageEvaluation| {
                 let loading = self.tangential_loading(&current, evaluation);
                 let residual = match &imposed {
                     Some(old) => coupling_residual(&current, old, &loading),
-                    None => {
-                        let zero = TangentialLoading {
-                            cage_speed: loading.cage_speed,
-                            balls: vec![ImposedBall::default(); loading.balls.len()],
-                        };
-                        coupling_residual(&current, &zero, &loading)
-                    }
+                    None => coupling_residual(&current, &race_control_loading(&current), &loading),
                 };
                 (loading, residual)
             };
@@ -380,6 +375,39 @@ impl QuasiDynamicProblem {
             cage_speed: evaluation.cage_speed,
             balls,
         }
+    }
+}
+
+/// The tangential loading a race-control solution carries in its ball equilibria (Jones
+/// 1959; docs/model.md §4.1): at each controlling contact the gyroscopic friction f along
+/// t = e_t × n = (−n_r, n_x), as a force per unit load, no pocket force, and the centrifugal
+/// force at each ball's race-control orbital speed; the cage speed is the race-control one.
+/// The first geometry of the coupling was solved with it, so that is what the loading of the
+/// kinematics on it is compared with (not zero: a hypothesis whose balls leave the gyroscopic
+/// moment unbalanced, as power minimisation does, produces no such friction, and its state on
+/// the race-control geometry is not a coupled one).
+fn race_control_loading(qs: &QuasiStaticSolution) -> TangentialLoading {
+    let balls = qs
+        .balls
+        .iter()
+        .map(|ball| {
+            let mut imposed = ImposedBall {
+                cage_speed: ball.orbital_speed,
+                ..ImposedBall::default()
+            };
+            for (k, c) in ball.contacts.iter().enumerate().take(MAX_CONTACTS) {
+                if c.load > 0.0 {
+                    let [n_x, n_r] = c.normal;
+                    let f = c.gyroscopic_friction / c.load;
+                    imposed.traction_coefficients[k] = [-f * n_r, f * n_x];
+                }
+            }
+            imposed
+        })
+        .collect();
+    TangentialLoading {
+        cage_speed: qs.cage_speed,
+        balls,
     }
 }
 
