@@ -80,9 +80,10 @@ fn radially_loaded_209_runs_near_rolling() {
 
 /// KNOWN FAILURE (docs/model.md §8, open): the 35-mm NASA TP-2275 bearing at 667 N with a
 /// land-guided cage. Inner land: converges at 28 000–72 000 rpm but at 28 000 rpm with the cage
-/// at 0.71 ω_i against 0.44 for pure rolling (a high-loss branch); outer land: 28 000 and
-/// 72 000 rpm fail (a ball without a valid pocket regime; a jump of the cage torque), 50 000 rpm
-/// converges on a branch with the cage at 0.07 ω_i. The least-power cage root is not found.
+/// at 0.65 ω_i against 0.44 for pure rolling (a high-loss branch; 0.49 against 0.48 at
+/// 72 000 rpm); outer land: converges at 28 000 and 50 000 rpm with the cage braked to 0.35 and
+/// 0.23 ω_i (the balls float while the land brakes the cage), 72 000 rpm fails (a jump of the
+/// cage torque across zero: no steady state of the hypothesis, docs/validation.md §6).
 #[test]
 #[ignore = "known failure: branch selection of land-guided cages at 2 million d_m·n (docs/model.md §8)"]
 fn land_guided_35_mm_bearing_runs_near_rolling() {
