@@ -163,6 +163,11 @@ impl QuasiDynamicProblem {
         let mut final_check = false;
         let mut falling = 0;
         let tolerance = self.options.coupling_tolerance;
+        let final_search = if previous.is_none() {
+            GlobalCheck::Discover
+        } else {
+            GlobalCheck::Known
+        };
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for once per operating point, on the first
             // geometry (the coupling moves the geometry too little to reorder them).
@@ -212,15 +217,19 @@ impl QuasiDynamicProblem {
                 && !final_check
             {
                 // The coupled state continues the branches chosen on the first geometry: on
-                // the final one the other minima met are checked again, and the coupling goes
-                // on from a state of lower power if there is one.
+                // the final one the other minima met are checked again (a cold solve also
+                // searches them afresh from control by every loaded contact: the first
+                // geometry's search can miss the minima the fed-back loading brings, e.g. the
+                // 4PCBB-1234 at 2 000 rpm, 143.7 W without, 110.5 W with), and the coupling goes
+                // on from a state of lower power if there is one. A sweep point continues its
+                // neighbour's state.
                 final_check = true;
                 let mut other_starts = starts.clone();
                 if let Ok(other) = self.solve_cage(
                     &current,
                     evaluation.cage_speed,
                     &mut other_starts,
-                    GlobalCheck::Known,
+                    final_search,
                 ) && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
                 {
                     evaluation = other;
