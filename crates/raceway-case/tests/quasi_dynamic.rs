@@ -519,3 +519,30 @@ fn the_coupled_geometry_carries_the_loading_of_its_kinematics() {
         }
     }
 }
+
+/// docs/model.md §8.4: a point solved alone ends on the state the sweep continues to. The
+/// 4PCBB-1234 at 2 000 rpm (F_x = 10 kN, power minimisation) continued from 1 000 rpm has
+/// 110.5 W; solved cold, the first geometry's search finds only a state of 143.7 W, and the
+/// search on the final geometry must find the continued one. Tolerance: 10⁻³ of the power and
+/// the friction torque (the two states are 30 % and 65 % apart; the coupling tolerance 10⁻⁴
+/// leaves ≈ 10⁻⁴ between two solves of one state).
+#[test]
+fn a_point_solved_alone_ends_on_the_continued_state() {
+    let case = paper("4pcbb-1234.toml");
+    let start = solve(&case, &at(&case, 1_000.0, 10_000.0));
+    let p = at(&case, 2_000.0, 10_000.0);
+    let continued = p.solve_from(&case.solver, &start);
+    assert!(continued.status.converged(), "{:?}", continued.status);
+    let cold = solve(&case, &p);
+    let (pc, pa) = (continued.power.total(), cold.power.total());
+    assert!(
+        (pa / pc - 1.0).abs() < 1e-3,
+        "power {pa} W alone, {pc} W continued"
+    );
+    assert!(
+        (cold.friction_torque / continued.friction_torque - 1.0).abs() < 1e-3,
+        "friction torque {} N m alone, {} N m continued",
+        cold.friction_torque,
+        continued.friction_torque
+    );
+}
