@@ -454,7 +454,9 @@ fn first_pass_does_not_change_the_result() {
 /// i.e. (−f n_r, f n_x) on the ball, equals the in-plane part (axial, radial) of the contact's
 /// traction force F_L + F_A from the kinematics; and the ball's centrifugal force is
 /// m (d_m/2) ω_c². Tolerances: the coupling tolerance (10⁻⁴ of the largest contact load, and
-/// of the cage speed) doubled, for the last relaxed step. Under power minimisation at speed the
+/// of the cage speed) doubled, for the last relaxed step. Pure thrust at 6 000 and 20 000 rpm
+/// under both hypotheses, and a combined load (F_y = 2 kN, 10 000 rpm, where the race-control
+/// orbital speeds differ from ball to ball) under equilibrium. Under power minimisation at speed the
 /// balls leave the gyroscopic moment unbalanced and produce almost no in-plane traction, while
 /// the race-control geometry the coupling starts from carries Jones's gyroscopic friction
 /// (36 N on a controlling contact of 909 N at 6 000 rpm): a state accepted on that geometry
@@ -466,8 +468,21 @@ fn the_coupled_geometry_carries_the_loading_of_its_kinematics() {
         KinematicHypothesis::PowerMinimisation,
         KinematicHypothesis::Equilibrium,
     ] {
-        for rpm in [6_000.0, 20_000.0] {
-            let p = with(at(&case, rpm, 10_000.0), |o| o.hypothesis = hypothesis);
+        for (rpm, radial) in [(6_000.0, 0.0), (20_000.0, 0.0), (10_000.0, 2_000.0)] {
+            if radial > 0.0 && hypothesis == KinematicHypothesis::PowerMinimisation {
+                continue; // the combined load under power minimisation takes ~7 s
+            }
+            let mut p = with(at(&case, rpm, 10_000.0), |o| o.hypothesis = hypothesis);
+            if radial > 0.0 {
+                let mut dofs = p.quasi_static().load_case().dofs;
+                dofs[1] = DofControl::Load(radial);
+                let qs = p
+                    .quasi_static()
+                    .clone()
+                    .with_load_case(LoadCase { dofs })
+                    .expect("valid load");
+                p = p.with_quasi_static(qs).expect("valid");
+            }
             let s = solve(&case, &p);
             let bearing = p.quasi_static().bearing();
             let largest = s

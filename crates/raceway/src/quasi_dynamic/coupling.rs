@@ -439,7 +439,8 @@ fn blend(new: &mut TangentialLoading, old: &TangentialLoading, w: f64) {
 
 /// The coupling residual of a quasi-static state solved with `imposed` whose kinematics give
 /// `produced`: the largest difference of a tangential force (contact traction, pocket
-/// friction) relative to the largest contact load, and of the cage speed relative to itself.
+/// friction) relative to the largest contact load, and of the cage speed (and of each ball's
+/// orbital speed, which sets its centrifugal force) relative to itself.
 pub(super) fn coupling_residual(
     qs: &QuasiStaticSolution,
     imposed: &TangentialLoading,
@@ -466,7 +467,14 @@ pub(super) fn coupling_residual(
             change = change.max((a.force[axis] - b.force[axis]).abs());
         }
     }
-    let speed = (imposed.cage_speed - produced.cage_speed).abs()
-        / produced.cage_speed.abs().max(f64::MIN_POSITIVE);
+    // The cage speed, and each ball's orbital speed of its centrifugal force (the race-control
+    // geometry's differ from ball to ball under combined loads).
+    let relative = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
+    let speed = imposed
+        .balls
+        .iter()
+        .zip(&produced.balls)
+        .map(|(a, b)| relative(a.cage_speed, b.cage_speed))
+        .fold(relative(imposed.cage_speed, produced.cage_speed), f64::max);
     (change / largest).max(speed)
 }
