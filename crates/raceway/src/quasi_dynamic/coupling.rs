@@ -163,6 +163,8 @@ impl QuasiDynamicProblem {
         let mut final_check = false;
         let mut falling = 0;
         let tolerance = self.options.coupling_tolerance;
+        // The cage speed of every geometry, for the message of a coupling that does not settle.
+        let mut history: Vec<f64> = Vec::new();
         let final_search = if previous.is_none() {
             GlobalCheck::Discover
         } else {
@@ -291,12 +293,14 @@ impl QuasiDynamicProblem {
                 return fail(next, Termination::QuasiStaticFailed, message, iteration);
             }
             cage_speed = evaluation.cage_speed;
+            history.push(cage_speed);
             current = next;
             imposed = Some(loading);
         }
         let n = self.options.max_coupling_iterations;
         let message = format!(
-            "the coupling did not converge in {n} iterations (coupling residual {last_residual:.3e}, tolerance {tolerance:.1e})"
+            "the coupling did not converge in {n} iterations (coupling residual {last_residual:.3e}, tolerance {tolerance:.1e}){}",
+            cycle_note(&history, qs.speeds())
         );
         let mut solution = fail(current, Termination::MaxIterations, message, n);
         solution.status.residual = last_residual;
@@ -420,6 +424,32 @@ fn race_control_loading(qs: &QuasiStaticSolution) -> TangentialLoading {
     }
 }
 
+/// What the cage speeds of the last four geometries say about a coupling that did not settle:
+/// their ω_c/ω_ring values and, when they go up and down in turn, that the kinematics switch
+/// between branches from one geometry to the next (a cycle no relaxation of the loading ends).
+fn cycle_note(history: &[f64], speeds: crate::Speeds) -> String {
+    let reference = speeds.inner.abs().max(speeds.outer.abs());
+    if history.len() < 4 || reference <= 0.0 {
+        return String::new();
+    }
+    let last = &history[history.len() - 4..];
+    let steps: Vec<f64> = last.windows(2).map(|w| w[1] - w[0]).collect();
+    let alternating = steps.windows(2).all(|d| d[0] * d[1] < 0.0);
+    let ratios: Vec<String> = last
+        .iter()
+        .map(|w| format!("{:.4}", w / reference))
+        .collect();
+    format!(
+        "; the cage speed of the last four geometries, ω_c/ω_ring = {}{}",
+        ratios.join(", "),
+        if alternating {
+            " (alternating: the kinematics switch between branches from one geometry to the next)"
+        } else {
+            ""
+        }
+    )
+}
+
 /// `new` ← w new + (1 − w) `old`, cage speed and coefficients.
 fn blend(new: &mut TangentialLoading, old: &TangentialLoading, w: f64) {
     let mix = |a: f64, b: f64| w * a + (1.0 - w) * b;
@@ -477,4 +507,35 @@ pub(super) fn coupling_residual(
         .map(|(a, b)| relative(a.cage_speed, b.cage_speed))
         .fold(relative(imposed.cage_speed, produced.cage_speed), f64::max);
     (change / largest).max(speed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cycle_note;
+    use crate::Speeds;
+
+    const SPEEDS: Speeds = Speeds {
+        inner: 1000.0,
+        outer: 0.0,
+    };
+
+    /// Cage speeds that go up and down in turn are named a switch between branches; a drift
+    /// is only listed; fewer than four geometries say nothing (values chosen by hand: the
+    /// ratios are the speeds over 1 000 rad/s).
+    #[test]
+    fn the_note_names_an_alternating_coupling() {
+        let alternating = cycle_note(&[450.0, 120.0, 449.0, 121.0, 450.0], SPEEDS);
+        assert!(
+            alternating.contains("0.1200, 0.4490, 0.1210, 0.4500"),
+            "{alternating}"
+        );
+        assert!(alternating.contains("alternating"), "{alternating}");
+        let drifting = cycle_note(&[125.0, 95.0, 83.2, 78.0], SPEEDS);
+        assert!(
+            drifting.contains("0.1250, 0.0950, 0.0832, 0.0780"),
+            "{drifting}"
+        );
+        assert!(!drifting.contains("alternating"), "{drifting}");
+        assert_eq!(cycle_note(&[450.0, 120.0, 449.0], SPEEDS), "");
+    }
 }
