@@ -78,6 +78,25 @@ fn radially_loaded_209_runs_near_rolling() {
     }
 }
 
+/// Issue 9's target of a land-guided cage under light thrust at very high speed: the 35-mm
+/// TP-2275 bearing (667 N, d_m = 46.5 mm) with an inner-land cage at 72 000 rpm, 3.3·10⁶ d_m·n,
+/// converges under power minimisation with every balance, near rolling: measured against the
+/// rolling of its own balls the cage slips 0.5 % and it runs within 1 % of the race-control
+/// cage speed (0.487 against 0.482 ω_i); asserted below 2 % each, far from the high-slip
+/// branches (20–70 %) that the same bearing reaches at 28 000 rpm or with an outer land.
+#[test]
+fn inner_land_guided_35_mm_bearing_converges_at_3_million_dmn() {
+    let s = solve(
+        "acbb-35mm-tp2275-inner-land.toml",
+        &[("operating.inner_speed_rpm", 72_000.0)],
+    );
+    assert!(s.status.converged(), "{:?}", s.status);
+    assert!(s.cage_slip.abs() < 0.02, "cage slip {}", s.cage_slip);
+    assert!(s.skidding.abs() < 0.02, "skidding {}", s.skidding);
+    assert!(s.cage.torque_residual_relative <= 1e-6);
+    assert!(s.energy_balance_error < 1e-5, "{}", s.energy_balance_error);
+}
+
 /// KNOWN FAILURE (docs/model.md §8, open): the 35-mm NASA TP-2275 bearing at 667 N with a
 /// land-guided cage. Inner land: converges at 28 000–72 000 rpm but at 28 000 rpm with the cage
 /// at 0.65 ω_i against 0.44 for pure rolling (a high-loss branch; 0.49 against 0.48 at
