@@ -22,6 +22,7 @@ use super::{
 use crate::numerics::{Outcome, Termination};
 use crate::quasi_static::{
     ImposedBall, MAX_CONTACTS, QuasiStaticSolution, SolverOptions, TangentialLoading,
+    friction_force,
 };
 use crate::traction::{Quadrature, QuadratureScheme};
 use nalgebra::Vector3;
@@ -411,8 +412,8 @@ fn race_control_loading(qs: &QuasiStaticSolution) -> TangentialLoading {
             for (k, c) in ball.contacts.iter().enumerate().take(MAX_CONTACTS) {
                 if c.load > 0.0 {
                     let [n_x, n_r] = c.normal;
-                    let f = c.gyroscopic_friction / c.load;
-                    imposed.traction_coefficients[k] = [-f * n_r, f * n_x];
+                    let (fx, fr) = friction_force(c.gyroscopic_friction, n_x, n_r);
+                    imposed.traction_coefficients[k] = [fx / c.load, fr / c.load];
                 }
             }
             imposed

@@ -608,8 +608,7 @@ impl BallModel<'_> {
                 required
             };
             c.friction = f.re();
-            // t = e_t × n = (−n_r, n_x) in (x, r).
-            let (fx, fr) = (-(f * c.n_r), f * c.n_x);
+            let (fx, fr) = friction_force(f, c.n_x, c.n_r);
             out.ball_force[0] += fx;
             out.ball_force[1] += fr;
             if ring == Ring::Inner {
@@ -619,6 +618,13 @@ impl BallModel<'_> {
             }
         }
     }
+}
+
+/// The force on the ball (F_x, F_r) of a meridian-plane friction `f` along t = e_t × n =
+/// (−n_r, n_x) at a contact of unit normal (n_x, n_r): the direction of race control's
+/// gyroscopic friction (Jones 1959), whose component along t is a contact's reported friction.
+pub fn friction_force<T: Real>(f: T, n_x: T, n_r: T) -> (T, T) {
+    (-(f * n_r), f * n_x)
 }
 
 /// Adds a force (F_x, F_r) applied at (x, ρ) to the generalised ring force (F_x, F_r, M_θ).

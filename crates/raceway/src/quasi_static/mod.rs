@@ -30,7 +30,7 @@ mod start;
 mod system;
 
 pub use crate::contact::truncation::Truncation;
-pub use ball::{ImposedBall, MAX_CONTACTS};
+pub use ball::{ImposedBall, MAX_CONTACTS, friction_force};
 pub use solution::{BallResult, ContactResult};
 
 use crate::contact::hertz::HertzModel;
