@@ -555,17 +555,18 @@ fn continued_to(
 
 /// docs/model.md §8.4–8.5: a point solved alone ends in the family of states a sweep continues
 /// to. The 4PCBB-1234 (F_x = 10 kN, power minimisation) continued from 1 000 rpm has 110.5 W at
-/// 2 000 rpm; solved cold, the first geometry's search finds only a state of 143.7 W, and the
-/// search on the final geometry must find the continued family. Continued from 1 500 rpm it has
-/// 92.4 W at 1 700 rpm; solved cold, the coupling used to end on a state of 121.0 W on whose own
-/// geometry a ball minimum of lower power exists (the search was made once, before the coupling
-/// had settled): a state is now accepted only where that search finds none, and the cold solve
-/// ends at 95.2 W. Tolerance: 5 % of the power and 3° of ball 0's β — the two families (β ≈ 40°
-/// and 28°) are 20–30 % apart in power and 12° in β, while within a family the cold and the
-/// continued solves can end on near-degenerate states (at 1 700 rpm 95.2 and 92.4 W, β 40.5°
-/// and 41.7°; at 2 000 rpm 110.49 and 110.52 W, ω_c 94.158 and 94.214 rad/s, and through their
-/// unbalanced gyroscopic power, −9.4 and −12.4 W, friction torques of 0.483 and 0.468 N m: the
-/// cage speed, 9·10⁻⁴ apart between the families, and the friction torque do not tell them).
+/// 2 000 rpm (β 41.4°), and solved cold 110.5 W (β 40.7°; before the centre cut of the traction
+/// rule was set by the fluid pressure, docs/model.md §7.2, the cold solve's first search found
+/// only a state of 143.7 W and the search on the final geometry had to find this family).
+/// Continued from 1 500 rpm it has 92.4 W at 1 700 rpm; solved cold, the coupling used to end on
+/// a state of 121.0 W on whose own geometry a ball minimum of lower power exists (the search was
+/// made once, before the coupling had settled): a state is now accepted only where that search
+/// finds none, the cold solve leaves the 121.0 W state (named in its diagnostics) and ends on
+/// the continued one (92.4 W). Tolerance: 5 % of the power and 3° of ball 0's β — the two
+/// families (β ≈ 40° and 28°) are 20–30 % apart in power and 12° in β, while within a family
+/// the cold and the continued solves can end on near-degenerate states (at 2 000 rpm 110.49 and
+/// 110.51 W, β 40.7° and 41.4°: the cage speed, 9·10⁻⁴ apart between the families, and the
+/// friction torque do not tell them).
 #[test]
 fn a_point_solved_alone_ends_on_the_continued_state() {
     let case = paper("4pcbb-1234.toml");
@@ -573,13 +574,13 @@ fn a_point_solved_alone_ends_on_the_continued_state() {
         let start = solve(&case, &at(&case, from, 10_000.0));
         let continued = continued_to(&case, start, from, rpm);
         let cold = solve(&case, &at(&case, rpm, 10_000.0));
-        if rpm == 2_000.0 {
+        if rpm == 1_700.0 {
             // The state the cold solve left is named (its power as found when documented).
             assert!(
                 cold.quasi_static
                     .diagnostics
                     .iter()
-                    .any(|d| d.contains("other coupled states exist (143.7 W")),
+                    .any(|d| d.contains("other coupled states exist (121.0 W")),
                 "{:?}",
                 cold.quasi_static.diagnostics
             );

@@ -25,9 +25,13 @@
 //! light and heavy load and low and high speed, each in race control, pitched by 1°, yawed by
 //! 0.5° and spun 0.3 % fast, the default 12 × 10 points per piece is within 0.34 % in force and
 //! moment and 0.09 % in power with Houpert shear (10 × 8: 0.35 % and 0.28 %; 16 × 12: 0.03 %
-//! and 0.02 %). The Newtonian law (a check law, its stress uncapped) has one outlier, the
-//! yawed inner contact of the 4PCBB-13 at 6 kN: 2.4 % in force with 12 × 10, 0.8 % with
-//! 16 × 12; elsewhere it is within 0.2 %.
+//! and 0.02 %), and within 0.09 % and 0.05 % with the Newtonian law (a check law, its stress
+//! uncapped). The test `quadrature_convergence` of the case crate asserts this on 288 such
+//! contacts against a 72 × 60 split rule (itself within 4·10⁻⁷ of 96 × 80). The centre cut's
+//! blend is set by the viscosity at the fluid's share of the pressure: set by the contact
+//! pressure, it missed the viscosity's steep rise just below the glass pressure in mixed films,
+//! and the Newtonian force of the yawed inner contact of the 4PCBB-13 at 6 kN, 10 000 rpm was
+//! 23 % off.
 //!
 //! ## Derivatives
 //! The cuts and node positions follow the kinematics, so the quadrature sum is not a fixed
@@ -439,16 +443,18 @@ impl Cuts {
 
 /// The weight β of the rule with a cut at the pressure maximum, against the rule without, at
 /// peak contact pressure `p`: β = s((m − 3)/3), s(t) = t²(3 − 2t) on [0, 1], with
-/// m = p ∂ln η/∂p(p, T) the peakedness of a Newtonian stress (the steepest the stress can peak
+/// m = p_f ∂ln η/∂p(p_f, T) at the fluid pressure p_f = ψ_f p the peakedness of a Newtonian stress (the steepest the stress can peak
 /// with the pressure; Eyring stresses are flatter). The cut is used above m = 6, not below
 /// m = 3, and the two rules are blended in between; β depends on the contact only, not on the
 /// kinematics, so the blend adds no derivative terms.
 fn centre_blend(context: &Context, p: f64) -> f64 {
+    // The viscosity sees the fluid's share of the pressure (as at the nodes).
+    let fluid_pressure = context.node_film.fluid_share * p;
     let (_, slope) = context
         .lubricant
         .viscosity
-        .viscosity_and_slope(p, context.film.temperature);
-    let t = ((p * slope - 3.0) / 3.0).clamp(0.0, 1.0);
+        .viscosity_and_slope(fluid_pressure, context.film.temperature);
+    let t = ((fluid_pressure * slope - 3.0) / 3.0).clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
 }
 

@@ -1,0 +1,169 @@
+//! Convergence of the traction quadrature on the hard contacts (issue 9, docs/model.md §7.2):
+//! every loaded contact of the paper's two bearings (the 4PCBB-1234 and the 4PCBB-13), at light
+//! and heavy load and at low and high speed, for the most and the least loaded ball, with the
+//! ball in race control (spin pole inside the ellipse of the angular-contact contacts, nearly
+//! rolling), pitched by 1°, yawed by 0.5° and spun 0.3 % fast (large sliding), with Houpert
+//! and with Newtonian shear. The default split rule (12 × 10 points per piece) is compared with
+//! a 72 × 60 split rule, itself checked against 96 × 80 on the same set: each contact's
+//! traction force, moment and power must be within 0.5 %, 0.5 % and 0.2 % of the reference
+//! (issue 9's criterion).
+
+use nalgebra::{Rotation3, Vector3};
+use raceway::quasi_dynamic::QuasiDynamicProblem;
+use raceway::quasi_static::MAX_CONTACTS;
+use raceway::traction::{Quadrature, TractionResult};
+use raceway_case::parse_case_in;
+use std::path::Path;
+
+/// One operating point of a paper case: its text with the speed, the axial load and the shear
+/// law set, without its sweep.
+fn problem(
+    file: &str,
+    rpm: f64,
+    axial_n: f64,
+    newtonian: bool,
+) -> (QuasiDynamicProblem, raceway::SolverOptions) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    let text = std::fs::read_to_string(dir.join(file)).expect("case file");
+    let text = text[..text.find("[sweep]").unwrap_or(text.len())].to_string();
+    let mut out = String::new();
+    for line in text.lines() {
+        let key = line.split('=').next().unwrap_or("").trim();
+        match key {
+            "inner_speed_rpm" => out.push_str(&format!("inner_speed_rpm = {rpm:.1}\n")),
+            "axial_n" => out.push_str(&format!("axial_n = {axial_n:.1}\n")),
+            _ => {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+        if line.trim() == "[model]" && newtonian {
+            out.push_str("traction = \"newtonian\"\n");
+        }
+    }
+    let case = parse_case_in(&out, file, None, Some(&dir)).expect("valid case");
+    (
+        case.quasi_dynamic().cloned().expect("quasi-dynamic"),
+        case.solver,
+    )
+}
+
+fn with_rule(p: &QuasiDynamicProblem, rule: Quadrature) -> QuasiDynamicProblem {
+    let mut options = *p.options();
+    options.tribology.quadrature = rule;
+    p.clone().with_options(options).expect("valid options")
+}
+
+/// The traction of every loaded contact of ball `j` at angular velocity `omega` under `rule`.
+fn tractions(
+    p: &QuasiDynamicProblem,
+    qs: &raceway::quasi_static::QuasiStaticSolution,
+    j: usize,
+    omega: &Vector3<f64>,
+    rule: Quadrature,
+) -> Vec<TractionResult> {
+    let p = with_rule(p, rule);
+    let balls = p.ball_models(qs);
+    let mut details: [Option<raceway::quasi_dynamic::ContactForces>; MAX_CONTACTS] =
+        Default::default();
+    balls[j].evaluate(omega, qs.cage_speed, Some(&mut details));
+    details.iter().flatten().map(|c| c.traction).collect()
+}
+
+/// Relative errors (force, moment, power) of `a` against the reference `r`.
+fn errors(a: &TractionResult, r: &TractionResult) -> [f64; 3] {
+    [
+        (a.force() - r.force()).norm() / r.force().norm(),
+        (a.moment - r.moment).norm() / r.moment.norm(),
+        (a.power() / r.power() - 1.0).abs(),
+    ]
+}
+
+fn triple(e: &[f64; 3]) -> String {
+    format!("{:.2e}, {:.2e}, {:.2e}", e[0], e[1], e[2])
+}
+
+#[test]
+fn default_rule_converges_on_the_hard_contacts() {
+    let default = Quadrature::DEFAULT;
+    let reference = Quadrature::split(72, 60);
+    let check = Quadrature::split(96, 80);
+    let mut worst = [[0.0f64; 3]; 2];
+    let mut worst_reference = [0.0f64; 3];
+    let mut count = 0;
+    for newtonian in [false, true] {
+        for (file, speeds, loads) in [
+            ("4pcbb-1234.toml", [1_000.0, 10_000.0], [2_000.0, 10_000.0]),
+            ("4pcbb-13.toml", [10_000.0, 60_000.0], [250.0, 6_000.0]),
+        ] {
+            for rpm in speeds {
+                for axial in loads {
+                    let (p, solver) = problem(file, rpm, axial, newtonian);
+                    let qs = p.quasi_static().solve(&solver);
+                    assert!(qs.status.converged(), "{file} {rpm} {axial}");
+                    // The most and the least loaded ball.
+                    let load = |j: usize| qs.balls[j].contacts.iter().map(|c| c.load).sum::<f64>();
+                    let n = qs.balls.len();
+                    let most = (0..n)
+                        .max_by(|&a, &b| load(a).total_cmp(&load(b)))
+                        .expect("balls");
+                    let least = (0..n)
+                        .min_by(|&a, &b| load(a).total_cmp(&load(b)))
+                        .expect("balls");
+                    for j in [most, least] {
+                        let w0 = Vector3::new(
+                            qs.balls[j].angular_velocity[0],
+                            qs.balls[j].angular_velocity[1],
+                            0.0,
+                        );
+                        let pitch =
+                            Rotation3::from_axis_angle(&Vector3::z_axis(), 1f64.to_radians()) * w0;
+                        let yaw =
+                            Rotation3::from_axis_angle(&Vector3::y_axis(), 0.5f64.to_radians())
+                                * w0;
+                        let spun = w0 * 1.003;
+                        for (variant, omega) in [
+                            ("race control", w0),
+                            ("pitched", pitch),
+                            ("yawed", yaw),
+                            ("spun", spun),
+                        ] {
+                            let r = tractions(&p, &qs, j, &omega, reference);
+                            let c = tractions(&p, &qs, j, &omega, check);
+                            let d = tractions(&p, &qs, j, &omega, default);
+                            assert_eq!((d.len(), c.len()), (r.len(), r.len()));
+                            for k in 0..r.len() {
+                                let e = errors(&d[k], &r[k]);
+                                let er = errors(&r[k], &c[k]);
+                                let law = usize::from(newtonian);
+                                for i in 0..3 {
+                                    worst[law][i] = worst[law][i].max(e[i]);
+                                    worst_reference[i] = worst_reference[i].max(er[i]);
+                                }
+                                let what = format!(
+                                    "{file} {rpm} rpm {axial} N ball {j} {variant} contact {k} ({}): force, moment, power off by {} (reference {})",
+                                    if newtonian { "Newtonian" } else { "Houpert" },
+                                    triple(&e),
+                                    triple(&er)
+                                );
+                                assert!(e[0] <= 5e-3 && e[1] <= 5e-3 && e[2] <= 2e-3, "{what}");
+                                // The reference is converged far below the criterion.
+                                assert!(er.iter().all(|&x| x <= 1e-5), "{what}");
+                                count += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Measured (2026-12-24): 288 contacts; Houpert at most 0.34 % (force), 0.12 % (moment),
+    // 0.09 % (power), Newtonian 0.09 %, 0.03 %, 0.05 %; the reference within 4·10⁻⁷ of 96 × 80.
+    println!(
+        "{count} contacts; worst (force, moment, power): Houpert {}, Newtonian {}, reference {}",
+        triple(&worst[0]),
+        triple(&worst[1]),
+        triple(&worst_reference)
+    );
+    assert!(count >= 250, "the set has {count} contacts");
+}
