@@ -3,7 +3,8 @@
 //! and heavy load and at low and high speed, for the most and the least loaded ball, with the
 //! ball in race control (spin pole inside the ellipse of the angular-contact contacts, nearly
 //! rolling), pitched by 1°, yawed by 0.5° and spun 0.3 % fast (large sliding), with Houpert
-//! and with Newtonian shear. The default split rule (12 × 10 points per piece) is compared with
+//! shear, with Newtonian shear, with the film heated by its shear, and with the data-sheet oil
+//! (Walther + Roelands viscosity instead of WLF–Yasutomi). The default split rule (12 × 10 points per piece) is compared with
 //! a 72 × 60 split rule, itself checked against 96 × 80 on the same set: each contact's
 //! traction force, moment and power must be within 0.5 %, 0.5 % and 0.2 % of the reference
 //! (issue 9's criterion).
@@ -15,13 +16,26 @@ use raceway::traction::{Quadrature, TractionResult};
 use raceway_case::parse_case_in;
 use std::path::Path;
 
-/// One operating point of a paper case: its text with the speed, the axial load and the shear
-/// law set, without its sweep.
+/// The tribology of a contact set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Tribology {
+    /// The case's own: Mobil Jet II (WLF–Yasutomi), Houpert shear, isothermal film.
+    Houpert,
+    /// `[model] traction = "newtonian"`.
+    Newtonian,
+    /// `[model] shear_heating = true`.
+    ShearHeating,
+    /// Mobil Jet II from its data sheet (Walther + Roelands, examples/lubricants).
+    DataSheet,
+}
+
+/// One operating point of a paper case: its text with the speed, the axial load and the
+/// tribology set, without its sweep.
 fn problem(
     file: &str,
     rpm: f64,
     axial_n: f64,
-    newtonian: bool,
+    tribology: Tribology,
 ) -> (QuasiDynamicProblem, raceway::SolverOptions) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
     let text = std::fs::read_to_string(dir.join(file)).expect("case file");
@@ -32,13 +46,20 @@ fn problem(
         match key {
             "inner_speed_rpm" => out.push_str(&format!("inner_speed_rpm = {rpm:.1}\n")),
             "axial_n" => out.push_str(&format!("axial_n = {axial_n:.1}\n")),
+            "name" if tribology == Tribology::DataSheet && line.contains("mobil-jet-ii") => {
+                out.push_str("file = \"../examples/lubricants/mobil-jet-ii-data-sheet.toml\"\n")
+            }
             _ => {
                 out.push_str(line);
                 out.push('\n');
             }
         }
-        if line.trim() == "[model]" && newtonian {
-            out.push_str("traction = \"newtonian\"\n");
+        if line.trim() == "[model]" {
+            match tribology {
+                Tribology::Newtonian => out.push_str("traction = \"newtonian\"\n"),
+                Tribology::ShearHeating => out.push_str("shear_heating = true\n"),
+                _ => {}
+            }
         }
     }
     let case = parse_case_in(&out, file, None, Some(&dir)).expect("valid case");
@@ -88,17 +109,23 @@ fn default_rule_converges_on_the_hard_contacts() {
     let default = Quadrature::DEFAULT;
     let reference = Quadrature::split(72, 60);
     let check = Quadrature::split(96, 80);
-    let mut worst = [[0.0f64; 3]; 2];
+    let laws = [
+        Tribology::Houpert,
+        Tribology::Newtonian,
+        Tribology::ShearHeating,
+        Tribology::DataSheet,
+    ];
+    let mut worst = [[0.0f64; 3]; 4];
     let mut worst_reference = [0.0f64; 3];
     let mut count = 0;
-    for newtonian in [false, true] {
+    for (law, &tribology) in laws.iter().enumerate() {
         for (file, speeds, loads) in [
             ("4pcbb-1234.toml", [1_000.0, 10_000.0], [2_000.0, 10_000.0]),
             ("4pcbb-13.toml", [10_000.0, 60_000.0], [250.0, 6_000.0]),
         ] {
             for rpm in speeds {
                 for axial in loads {
-                    let (p, solver) = problem(file, rpm, axial, newtonian);
+                    let (p, solver) = problem(file, rpm, axial, tribology);
                     let qs = p.quasi_static().solve(&solver);
                     assert!(qs.status.converged(), "{file} {rpm} {axial}");
                     // The most and the least loaded ball.
@@ -135,14 +162,13 @@ fn default_rule_converges_on_the_hard_contacts() {
                             for k in 0..r.len() {
                                 let e = errors(&d[k], &r[k]);
                                 let er = errors(&r[k], &c[k]);
-                                let law = usize::from(newtonian);
                                 for i in 0..3 {
                                     worst[law][i] = worst[law][i].max(e[i]);
                                     worst_reference[i] = worst_reference[i].max(er[i]);
                                 }
                                 let what = format!(
-                                    "{file} {rpm} rpm {axial} N ball {j} {variant} contact {k} ({}): force, moment, power off by {} (reference {})",
-                                    if newtonian { "Newtonian" } else { "Houpert" },
+                                    "{file} {rpm} rpm {axial} N ball {j} {variant} contact {k} ({:?}): force, moment, power off by {} (reference {})",
+                                    tribology,
                                     triple(&e),
                                     triple(&er)
                                 );
@@ -157,13 +183,16 @@ fn default_rule_converges_on_the_hard_contacts() {
             }
         }
     }
-    // Measured (2026-12-24): 288 contacts; Houpert at most 0.34 % (force), 0.12 % (moment),
-    // 0.09 % (power), Newtonian 0.09 %, 0.03 %, 0.05 %; the reference within 4·10⁻⁷ of 96 × 80.
+    // Measured (2026-12-24): 576 contacts; Houpert at most 0.34 % (force), 0.12 % (moment),
+    // 0.09 % (power), Newtonian 0.09 %, 0.03 %, 0.05 %, with shear heating 0.31 %, 0.10 %,
+    // 0.07 %, the data-sheet oil 0.15 %, 0.03 %, 0.02 %; the reference within 7·10⁻⁷ of 96 × 80.
     println!(
-        "{count} contacts; worst (force, moment, power): Houpert {}, Newtonian {}, reference {}",
+        "{count} contacts; worst (force, moment, power): Houpert {}, Newtonian {}, shear heating {}, data-sheet oil {}, reference {}",
         triple(&worst[0]),
         triple(&worst[1]),
+        triple(&worst[2]),
+        triple(&worst[3]),
         triple(&worst_reference)
     );
-    assert!(count >= 250, "the set has {count} contacts");
+    assert!(count >= 500, "the set has {count} contacts");
 }

@@ -599,3 +599,70 @@ fn a_point_solved_alone_ends_on_the_continued_state() {
         );
     }
 }
+
+/// Issue 9: the reported quantities do not depend on the quadrature beyond the contact
+/// criterion (0.2 % in power, 0.5 % in forces and torques). Points of both paper grids under
+/// both hypotheses, solved with the default split 12 × 10 and continued with split 24 × 20 (a
+/// rule 4× finer, within 2·10⁻⁶ of 72 × 60 in power on the hard contacts): cage speed within
+/// 10⁻³, total power within 0.2 %, friction torque within 0.5 %, ball 0's β within 0.1°.
+/// Measured (2026-12-24): under equilibrium at most 1.1·10⁻⁴ in power and 0.002° in β; under
+/// power minimisation at most 0.17 % in power and 0.04° in β (A2 at 6 000 N), except A2 at
+/// 3 500 N: 0.50 % in power, 0.44 % in friction torque, 5.7·10⁻⁴ in cage speed and 0.12° in β
+/// (0.59 % and 0.14° against 48 × 40). OPEN (docs/model.md §7.2): that power minimum moves with the rule because
+/// the derivative integrands (which place it) converge more slowly than the values, 0.5–2 % off
+/// at 12 × 10 on its contacts where the values are 10⁻⁴ off; asserted at its measured level
+/// (0.6 %, 0.15°) so that it cannot grow unseen.
+#[test]
+fn reported_quantities_do_not_depend_on_the_rule() {
+    use raceway::traction::Quadrature;
+    for (file, rpm, fx) in [
+        ("4pcbb-13.toml", 60_000.0, 250.0),
+        ("4pcbb-13.toml", 60_000.0, 1_000.0),
+        ("4pcbb-13.toml", 60_000.0, 3_500.0),
+        ("4pcbb-13.toml", 60_000.0, 6_000.0),
+        ("4pcbb-1234.toml", 1_000.0, 10_000.0),
+        ("4pcbb-1234.toml", 10_000.0, 10_000.0),
+        ("4pcbb-1234.toml", 20_000.0, 10_000.0),
+    ] {
+        for hypothesis in [
+            KinematicHypothesis::PowerMinimisation,
+            KinematicHypothesis::Equilibrium,
+        ] {
+            let case = paper(file);
+            let p = with(at(&case, rpm, fx), |o| o.hypothesis = hypothesis);
+            let coarse = solve(&case, &p);
+            let fine = with(p, |o| o.tribology.quadrature = Quadrature::split(24, 20))
+                .solve_from(&case.solver, &coarse);
+            assert!(fine.status.converged(), "{:?}", fine.status);
+            let known_gap = hypothesis == KinematicHypothesis::PowerMinimisation && fx == 3_500.0;
+            let (power, beta) = if known_gap { (6e-3, 0.15) } else { (2e-3, 0.1) };
+            let what = format!("{file} {rpm} rpm {fx} N {hypothesis:?}");
+            let relative = |a: f64, b: f64| (a / b - 1.0).abs();
+            assert!(
+                relative(coarse.cage_speed, fine.cage_speed) < 1e-3,
+                "{what}: ω_c {} against {}",
+                coarse.cage_speed,
+                fine.cage_speed
+            );
+            assert!(
+                relative(coarse.power.total(), fine.power.total()) < power,
+                "{what}: power {} against {} W",
+                coarse.power.total(),
+                fine.power.total()
+            );
+            assert!(
+                relative(coarse.friction_torque, fine.friction_torque) < 5e-3,
+                "{what}: friction torque {} against {} N m",
+                coarse.friction_torque,
+                fine.friction_torque
+            );
+            let pitch = |s: &QuasiDynamicSolution| s.balls[0].pitch_angle.to_degrees();
+            assert!(
+                (pitch(&coarse) - pitch(&fine)).abs() < beta,
+                "{what}: β {}° against {}°",
+                pitch(&coarse),
+                pitch(&fine)
+            );
+        }
+    }
+}
