@@ -443,10 +443,13 @@ impl Cuts {
 
 /// The weight β of the rule with a cut at the pressure maximum, against the rule without, at
 /// peak contact pressure `p`: β = s((m − 3)/3), s(t) = t²(3 − 2t) on [0, 1], with
-/// m = p_f ∂ln η/∂p(p_f, T) at the fluid pressure p_f = ψ_f p the peakedness of a Newtonian stress (the steepest the stress can peak
-/// with the pressure; Eyring stresses are flatter). The cut is used above m = 6, not below
-/// m = 3, and the two rules are blended in between; β depends on the contact only, not on the
-/// kinematics, so the blend adds no derivative terms.
+/// m = p_f ∂ln η/∂p(p_f, T), at the fluid pressure p_f = ψ_f p the nodes see, the peakedness
+/// of a Newtonian stress (the steepest the stress can peak with the pressure; Eyring stresses
+/// are flatter). The cut is used above m = 6, not below m = 3, and the two rules are blended in
+/// between. β depends on the kinematics only through ψ_f of a mixed film, as the glass cuts do
+/// (both from the film the nodes are placed for); like the motion of the cuts, its derivative
+/// term ∂β/∂x (I_centred − I_plain) is left out: it is of the order of the two rules'
+/// difference, a quadrature error (with ψ_f = 1, a full film, β is a constant of the contact).
 fn centre_blend(context: &Context, p: f64) -> f64 {
     // The viscosity sees the fluid's share of the pressure (as at the nodes).
     let fluid_pressure = context.node_film.fluid_share * p;
