@@ -1,13 +1,16 @@
 //! Convergence of the traction quadrature on the hard contacts (issue 9, docs/model.md §7.2):
 //! every loaded contact of the paper's two bearings (the 4PCBB-1234 and the 4PCBB-13), at light
-//! and heavy load and at low and high speed, for the most and the least loaded ball, with the
+//! and heavy load and at low and high speed, under pure thrust (one ball: all are alike) and
+//! with a radial load of a quarter of the thrust (the most and the least loaded ball), with the
 //! ball in race control (spin pole inside the ellipse of the angular-contact contacts, nearly
 //! rolling), pitched by 1°, yawed by 0.5° and spun 0.3 % fast (large sliding), with Houpert
 //! shear, with Newtonian shear, with the film heated by its shear, and with the data-sheet oil
-//! (Walther + Roelands viscosity instead of WLF–Yasutomi). The default split rule (12 × 10 points per piece) is compared with
-//! a 72 × 60 split rule, itself checked against 96 × 80 on the same set: each contact's
-//! traction force, moment and power must be within 0.5 %, 0.5 % and 0.2 % of the reference
-//! (issue 9's criterion).
+//! (Walther + Roelands viscosity instead of WLF–Yasutomi). The default split rule (12 × 10
+//! points per piece) is compared with a 72 × 60 split rule, itself checked against 96 × 80 on
+//! the same set: each contact's traction force, moment and power must be within 0.5 %, 0.5 %
+//! and 0.2 % of the reference (issue 9's criterion), relative to the contact's own force,
+//! moment and power (none of them is near zero in these states: race control and its
+//! perturbations, not a power minimum whose net traction cancels).
 
 use nalgebra::{Rotation3, Vector3};
 use raceway::quasi_dynamic::QuasiDynamicProblem;
@@ -29,12 +32,13 @@ enum Tribology {
     DataSheet,
 }
 
-/// One operating point of a paper case: its text with the speed, the axial load and the
-/// tribology set, without its sweep.
+/// One operating point of a paper case: its text with the speed, the axial load, a radial load
+/// of `radial_share` times it and the tribology set, without its sweep.
 fn problem(
     file: &str,
     rpm: f64,
     axial_n: f64,
+    radial_share: f64,
     tribology: Tribology,
 ) -> (QuasiDynamicProblem, raceway::SolverOptions) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
@@ -45,7 +49,11 @@ fn problem(
         let key = line.split('=').next().unwrap_or("").trim();
         match key {
             "inner_speed_rpm" => out.push_str(&format!("inner_speed_rpm = {rpm:.1}\n")),
-            "axial_n" => out.push_str(&format!("axial_n = {axial_n:.1}\n")),
+            "axial_n" => out.push_str(&format!(
+                "axial_n = {axial_n:.1}\nradial_y_n = {:.1}\n",
+                radial_share * axial_n
+            )),
+            "radial_y_n" => {}
             "name" if tribology == Tribology::DataSheet && line.contains("mobil-jet-ii") => {
                 out.push_str("file = \"../examples/lubricants/mobil-jet-ii-data-sheet.toml\"\n")
             }
@@ -124,11 +132,12 @@ fn default_rule_converges_on_the_hard_contacts() {
             ("4pcbb-13.toml", [10_000.0, 60_000.0], [250.0, 6_000.0]),
         ] {
             for rpm in speeds {
-                for axial in loads {
-                    let (p, solver) = problem(file, rpm, axial, tribology);
+                for (axial, radial_share) in loads.iter().flat_map(|&a| [(a, 0.0), (a, 0.25)]) {
+                    let (p, solver) = problem(file, rpm, axial, radial_share, tribology);
                     let qs = p.quasi_static().solve(&solver);
                     assert!(qs.status.converged(), "{file} {rpm} {axial}");
-                    // The most and the least loaded ball.
+                    // Under pure thrust one ball (all alike); with the radial load the most and
+                    // the least loaded ball.
                     let load = |j: usize| qs.balls[j].contacts.iter().map(|c| c.load).sum::<f64>();
                     let n = qs.balls.len();
                     let most = (0..n)
@@ -137,7 +146,12 @@ fn default_rule_converges_on_the_hard_contacts() {
                     let least = (0..n)
                         .min_by(|&a, &b| load(a).total_cmp(&load(b)))
                         .expect("balls");
-                    for j in [most, least] {
+                    let balls = if radial_share == 0.0 {
+                        vec![0]
+                    } else {
+                        vec![most, least]
+                    };
+                    for j in balls {
                         let w0 = Vector3::new(
                             qs.balls[j].angular_velocity[0],
                             qs.balls[j].angular_velocity[1],
@@ -167,7 +181,8 @@ fn default_rule_converges_on_the_hard_contacts() {
                                     worst_reference[i] = worst_reference[i].max(er[i]);
                                 }
                                 let what = format!(
-                                    "{file} {rpm} rpm {axial} N ball {j} {variant} contact {k} ({:?}): force, moment, power off by {} (reference {})",
+                                    "{file} {rpm} rpm {axial} N axial, {} N radial, ball {j} {variant} contact {k} ({:?}): force, moment, power off by {} (reference {})",
+                                    radial_share * axial,
                                     tribology,
                                     triple(&e),
                                     triple(&er)
@@ -183,9 +198,11 @@ fn default_rule_converges_on_the_hard_contacts() {
             }
         }
     }
-    // Measured (2026-12-24): 576 contacts; Houpert at most 0.34 % (force), 0.12 % (moment),
+    // Measured (2026-12-24): 896 contacts; Houpert at most 0.34 % (force), 0.12 % (moment),
     // 0.09 % (power), Newtonian 0.09 %, 0.03 %, 0.05 %, with shear heating 0.31 %, 0.10 %,
-    // 0.07 %, the data-sheet oil 0.15 %, 0.03 %, 0.02 %; the reference within 7·10⁻⁷ of 96 × 80.
+    // 0.07 %, the data-sheet oil 0.15 %, 0.07 %, 0.02 % (the worst all under pure thrust); the
+    // reference within 7·10⁻⁷ of 96 × 80. The rule before the centre-cut fix (§7.2) fails it:
+    // 23 % in force on the yawed Newtonian contact of the 4PCBB-13 at 6 kN, 10 000 rpm.
     println!(
         "{count} contacts; worst (force, moment, power): Houpert {}, Newtonian {}, shear heating {}, data-sheet oil {}, reference {}",
         triple(&worst[0]),
@@ -194,5 +211,5 @@ fn default_rule_converges_on_the_hard_contacts() {
         triple(&worst[3]),
         triple(&worst_reference)
     );
-    assert!(count >= 500, "the set has {count} contacts");
+    assert!(count >= 800, "the set has {count} contacts");
 }

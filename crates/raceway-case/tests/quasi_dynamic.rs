@@ -600,18 +600,20 @@ fn a_point_solved_alone_ends_on_the_continued_state() {
     }
 }
 
-/// Issue 9: the reported quantities do not depend on the quadrature beyond the contact
-/// criterion (0.2 % in power, 0.5 % in forces and torques). Points of both paper grids under
-/// both hypotheses, solved with the default split 12 × 10 and continued with split 24 × 20 (a
-/// rule 4× finer, within 2·10⁻⁶ of 72 × 60 in power on the hard contacts): cage speed within
-/// 10⁻³, total power within 0.2 %, friction torque within 0.5 %, ball 0's β within 0.1°.
-/// Measured (2026-12-24): under equilibrium at most 1.1·10⁻⁴ in power and 0.002° in β; under
-/// power minimisation at most 0.17 % in power and 0.04° in β (A2 at 6 000 N), except A2 at
-/// 3 500 N: 0.50 % in power, 0.44 % in friction torque, 5.7·10⁻⁴ in cage speed and 0.12° in β
-/// (0.59 % and 0.14° against 48 × 40). OPEN (docs/model.md §7.2): that power minimum moves with the rule because
-/// the derivative integrands (which place it) converge more slowly than the values, 0.5–2 % off
-/// at 12 × 10 on its contacts where the values are 10⁻⁴ off; asserted at its measured level
-/// (0.6 %, 0.15°) so that it cannot grow unseen.
+/// Issue 9: a state moves with the quadrature by no more than the contact criterion (0.2 % in
+/// power, 0.5 % in forces and torques). Points of both paper grids under both hypotheses, solved
+/// with the default split 12 × 10 and continued from that state with split 24 × 20 (a rule 4×
+/// finer; on the hard contacts within 4·10⁻⁶ of 72 × 60 in power, measured): cage speed within
+/// 10⁻³, total power within 0.2 %, friction torque within 0.5 %, ball 0's β within 0.1°. (This
+/// is how a state moves with the rule, not which state a cold solve picks where there are
+/// several: that may change with the rule, docs/model.md §8.4.) Measured (2026-12-24): under
+/// equilibrium at most 1.1·10⁻⁴ in power and 0.002° in β; under power minimisation at most
+/// 0.17 % in power and 0.04° in β (A2 at 6 000 N), except A2 at 3 500 N: 0.50 % in power,
+/// 0.44 % in friction torque, 5.7·10⁻⁴ in cage speed and 0.12° in β (0.58 % and 0.14° against
+/// 48 × 40). OPEN (docs/model.md §7.2): that power minimum moves with the rule because the
+/// derivative integrands, which place it, converge more slowly than the values (at 12 × 10 on
+/// its contacts the gradients are 0.5–1.1 % off, the values 3·10⁻⁴); asserted at its measured
+/// level (0.6 %, 0.15°) so that it cannot grow unseen.
 #[test]
 fn reported_quantities_do_not_depend_on_the_rule() {
     use raceway::traction::Quadrature;

@@ -267,7 +267,7 @@ impl QuasiDynamicProblem {
                 // the final one the other minima met are checked again (a cold solve also
                 // searches them afresh from control by every loaded contact: the first
                 // geometry's search can miss the minima the fed-back loading brings, e.g. the
-                // 4PCBB-1234 at 2 000 rpm, 143.7 W without, 110.5 W with), and the coupling goes
+                // 4PCBB-1234 at 1 700 rpm, 121.0 W without, 92.4 W with), and the coupling goes
                 // on from a state of lower power if there is one, which is checked on its own
                 // final geometry in turn: a state is accepted only where no ball has a
                 // minimum of lower power (the hypothesis' global minimum on the geometry it
