@@ -7,9 +7,9 @@
 //! radial load, inner-land, outer-land or ball-guided cages, Mobil Jet II at 40–120 °C), drawn
 //! by a Kronecker sequence (u_j(k) = frac((k + 1)·√p_j), p_j the j-th prime: reproducible and
 //! evenly spread, no generator state). The target of 98 % is met by equilibrium; power
-//! minimisation converges on fewer (the script's 40 bearings: 31 of 36; here 16 of 18), the rest
+//! minimisation converges on fewer (the script's 40 bearings: 32 of 36; here 17 of 18), the rest
 //! being points where the hypothesis has no steady state (docs/model.md §8.4; here an inner-land
-//! cage whose balls all float, and a cage torque that jumps across zero). The rates asserted are
+//! cage whose balls all float). The rates asserted are
 //! floors below today's, so that a regression fails the test; failures are printed.
 
 use raceway::Termination;
