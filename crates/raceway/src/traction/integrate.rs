@@ -17,23 +17,23 @@
 //! lines of pure rolling), and the viscosity has a kink at the glass-transition pressure. A
 //! tensor Gauss rule converges like 1/n on such integrands (a 96 × 96 rule is still up to 13 %
 //! off in force on the hard contacts of the paper's bearings, 18 % with a data-sheet oil). The
-//! split rule puts the cuts there: χ is cut at the zeros of v₀t(ξ) (bracketed on 16 samples, refined by Illinois) and
-//! at the lines whose peak fluid pressure is the glass pressure; each line's φ at ζ* (with the
-//! nodes next to it graded by φ = φ* ± δ_φ sinh t, δ_φ = δ/(b cos χ cos φ*)) and at the glass
-//! pressure; every piece gets its own Gauss–Legendre rule. Against a 600 × 450 split reference
-//! (itself converged to 1e-11 on these contacts), over the contacts of both paper bearings at
-//! light and heavy load and low and high speed, each in race control, pitched by 1°, yawed by
-//! 0.5° and spun 0.3 % fast, the default 12 × 10 points per piece is within 0.34 % in force and
-//! moment and 0.09 % in power with Houpert shear (10 × 8: 0.35 % and 0.28 %; 16 × 12: 0.03 %
-//! and 0.02 %), and within 0.09 % and 0.05 % with the Newtonian law (a check law, its stress
-//! uncapped), with shear heating 0.31 % and 0.07 %, with a Roelands data-sheet oil 0.15 % and
-//! 0.02 %. The test `quadrature_convergence` of the case crate asserts the criterion on 896 such
-//! contacts (also under combined load) against a 72 × 60 split rule (itself within 7·10⁻⁷ of
-//! 96 × 80). The centre cut's
-//! blend is set by the viscosity at the fluid's share of the pressure: set by the contact
-//! pressure, it missed the viscosity's steep rise just below the glass pressure in mixed films,
-//! and the Newtonian force of the yawed inner contact of the 4PCBB-13 at 6 kN, 10 000 rpm was
-//! 23 % off.
+//! split rule puts the cuts there: χ is cut at the zeros of v₀t(ξ) (bracketed on 16 samples,
+//! refined by Illinois) and at the lines whose peak fluid pressure is the glass pressure; each
+//! line's φ at ζ* (with the nodes next to it graded by φ = φ* ± δ_φ sinh t,
+//! δ_φ = δ/(b cos χ cos φ*)) and at the glass pressure; every piece gets its own Gauss–Legendre
+//! rule. Against a 600 × 450 split reference (itself converged to 1e-11 on these contacts),
+//! over the contacts of both paper bearings at light and heavy load and low and high speed,
+//! each in race control, pitched by 1°, yawed by 0.5° and spun 0.3 % fast, the default 12 × 10
+//! points per piece is within 0.34 % in force and moment and 0.09 % in power with Houpert shear
+//! (10 × 8: 0.35 % and 0.28 %; 16 × 12: 0.03 % and 0.02 %). The test `quadrature_convergence` of
+//! the case crate asserts the criterion (0.5 % and 0.2 %) on 896 such contacts, also under
+//! combined load, against a 72 × 60 split rule (itself within 7·10⁻⁷ of 96 × 80): Houpert
+//! 0.34 % and 0.09 %, the Newtonian law (a check law, its stress uncapped) 0.09 % and 0.05 %,
+//! with shear heating 0.31 % and 0.07 %, with a Roelands data-sheet oil 0.15 % and 0.02 %. The
+//! centre cut's blend is set by the viscosity at the fluid's share of the pressure: set by the
+//! contact pressure, it missed the viscosity's steep rise just below the glass pressure in mixed
+//! films, and the Newtonian force of the yawed inner contact of the 4PCBB-13 at 6 kN,
+//! 10 000 rpm was 23 % off.
 //!
 //! ## Derivatives
 //! The cuts and node positions follow the kinematics, so the quadrature sum is not a fixed
