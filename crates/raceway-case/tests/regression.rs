@@ -101,8 +101,9 @@ fn inner_land_guided_35_mm_bearing_converges_at_3_million_dmn() {
 /// land-guided cage. Inner land: converges at 28 000–72 000 rpm but at 28 000 rpm with the cage
 /// at 0.65 ω_i against 0.44 for pure rolling (a high-loss branch; 0.49 against 0.48 at
 /// 72 000 rpm); outer land: converges at 28 000 and 50 000 rpm with the cage braked to 0.35 and
-/// 0.23 ω_i (the balls float while the land brakes the cage), 72 000 rpm fails (a jump of the
-/// cage torque across zero: no steady state of the hypothesis, docs/validation.md §6).
+/// 0.23 ω_i (the balls float while the land brakes the cage), and at 72 000 rpm, from the sliding
+/// state of the first geometry's torque jump, on a branch braked to 0.18 ω_i (cage slip −9 %,
+/// skidding 63 %; docs/model.md §8.4).
 #[test]
 #[ignore = "known failure: branch selection of land-guided cages at 2 million d_m·n (docs/model.md §8)"]
 fn land_guided_35_mm_bearing_runs_near_rolling() {
@@ -202,4 +203,74 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
         s.status.message
     );
     under_equilibrium(&p, &case);
+}
+
+/// A cage chattering across a jump of its torque, the Filippov sliding state of docs/model.md
+/// §8.4, isolated on the first geometry: the 35-mm TP-2275 bearing with an outer-land cage at
+/// 72 000 rpm, whose cage torque on the race-control geometry jumps across zero near
+/// 0.39 ω_i (docs/validation.md §6: ≈ +1.1 N m with the balls on their front walls below,
+/// ≈ −0.03 N m above), solved on that geometry alone (`solve_uncoupled`: the coupled iteration
+/// leaves this state, docs/model.md §8.4). Checked from the reported quantities:
+/// - the two states' cage torques have opposite signs, with T > 0 (driving) on the slower
+///   state, so that the cage is pushed back to the jump from either side;
+/// - the share θ of the other state recomputed as T/(T − T_other) equals the reported one
+///   to 10⁻¹², lies in (0, 0.5], and the reported time-mean cage residual is ≤ 10⁻⁶ of its scale;
+/// - the other state was solved within 2·10⁻⁶ ω_i of the reported cage speed (the jump is
+///   isolated; measured 0.0074 rad/s = 9.8·10⁻⁷ ω_i);
+/// - the energy balance of the time means closes to 10⁻⁵ (measured 1.0·10⁻⁷), which holds only
+///   if every mixed total is consistent: each state alone is off by its cage torque's power
+///   ω_c T (−0.029 and +1.124 N m at 2 929 rad/s against 2 063 W of losses: 4 % and 160 %),
+///   asserted above 10⁻² for the other state's;
+/// - the reported loss is the θ-mean of the two states' losses to 10⁻¹², and the report
+///   carries the sliding-state note.
+#[test]
+fn a_cage_chattering_across_a_torque_jump_is_a_time_mean_state() {
+    use raceway_case::report::Report;
+    let case = case(
+        "acbb-35mm-tp2275-outer-land.toml",
+        &[("operating.inner_speed_rpm", 72_000.0)],
+    );
+    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
+    let s = p.solve_uncoupled(&case.solver);
+    assert!(s.status.converged(), "{:?}", s.status);
+    let sliding = s.sliding_state.as_ref().expect("a sliding state");
+    let inner = 72_000.0 * std::f64::consts::PI / 30.0;
+    let (t, t_other) = (sliding.torque, sliding.other_torque);
+    assert!(t * t_other < 0.0, "torques {t} and {t_other}");
+    let driving_is_slower = if t > 0.0 {
+        s.cage_speed < sliding.other_cage_speed
+    } else {
+        sliding.other_cage_speed < s.cage_speed
+    };
+    assert!(
+        driving_is_slower,
+        "{} / {}",
+        s.cage_speed, sliding.other_cage_speed
+    );
+    let share = t / (t - t_other);
+    assert!((share - sliding.other_share).abs() < 1e-12, "{share}");
+    assert!(share > 0.0 && share <= 0.5, "{share}");
+    assert!(s.cage.torque_residual_relative <= 1e-6, "{:?}", s.cage);
+    // The search recognises a jump once its bracket is within 10⁻⁶ of the range (0, ω_i).
+    assert!((s.cage_speed - sliding.other_cage_speed).abs() <= 2e-6 * inner);
+    assert!(s.energy_balance_error <= 1e-5, "{}", s.energy_balance_error);
+    let losses = s.power.total();
+    assert!(s.cage_speed * t_other.abs() > 1e-2 * losses);
+    let mean = (1.0 - share) * sliding.power_w + share * sliding.other_power_w;
+    assert!(
+        (losses - mean).abs() <= 1e-12 * losses,
+        "{losses} vs {mean}"
+    );
+    assert_eq!(sliding.other_balls.len(), s.balls.len());
+    let report = Report::quasi_dynamic(&case, &s);
+    assert!(
+        report
+            .diagnostics
+            .iter()
+            .any(|d| d.contains("Filippov sliding state")),
+        "{:?}",
+        report.diagnostics
+    );
+    let k = report.kinematics.expect("kinematics");
+    assert!(k.sliding_state.is_some());
 }

@@ -732,13 +732,15 @@ fn io_errors_name_the_path() {
 /// The JSON of converged, failed and unloaded runs holds no null where a number should be:
 /// the only nulls are the documented absences (no lubricant, no kinematics in a quasi-static
 /// analysis, no film on an open contact, no truncating edge, no land friction coefficient on
-/// an unloaded land, no coupling change before a first coupling iteration; the ratings'
+/// an unloaded land, no coupling change before a first coupling iteration, no sliding state
+/// of a cage that balances in one state; the ratings'
 /// lives and safeties where a point is not ratable, no duty cycle, no clearance group, no
 /// derived shim angles).
 #[test]
 fn json_holds_no_null_numbers() {
-    const ABSENT: [&str; 11] = [
+    const ABSENT: [&str; 12] = [
         "heat_balance",
+        "sliding_state",
         "lubricant",
         "kinematics",
         "film",

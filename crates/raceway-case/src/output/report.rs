@@ -122,6 +122,58 @@ pub struct KinematicsReport {
     pub coupling_iterations: usize,
     /// The steady heat balance (`[thermal]`; null without one).
     pub heat_balance: Option<HeatBalanceReport>,
+    /// A cage chattering across a jump of its torque (a Filippov sliding state, docs/model.md
+    /// §8.4; null for a cage that balances in one state): the balls' other state and its share
+    /// of time. The balls reported are the state of the larger share; the totals above
+    /// (losses, torques, drive power, cage balance, land, slip) are time means.
+    pub sliding_state: Option<SlidingStateReport>,
+}
+
+/// The other state of a cage chattering across a jump of its torque.
+#[derive(Clone, Debug, Serialize)]
+pub struct SlidingStateReport {
+    /// Share of time the balls spend in the other state, θ = T/(T − T_other) (< 0.5).
+    pub other_state_time_share: f64,
+    /// ω_c/ω_i at which the other state was solved (within 10⁻⁶ of the range of cage speeds
+    /// of the reported one: the jump lies between).
+    pub other_cage_speed_ratio: f64,
+    /// Cage torque of the reported state (pocket and land torques; the time mean vanishes).
+    pub cage_torque_nm: f64,
+    /// The same for the other state (of the opposite sign).
+    pub other_cage_torque_nm: f64,
+    /// Bearing power loss of the reported state.
+    pub power_loss_w: f64,
+    /// The same for the other state.
+    pub other_power_loss_w: f64,
+    /// Every ball in the other state, in ball order.
+    pub other_balls: Vec<SlidingBallReport>,
+}
+
+/// One ball in the other state of a sliding cage.
+#[derive(Clone, Debug, Serialize)]
+pub struct SlidingBallReport {
+    /// |ω_b| relative to the cage.
+    pub angular_speed_rad_s: f64,
+    /// Pitch β of the rotation axis.
+    pub pitch_angle_deg: f64,
+    /// Yaw β′ of the rotation axis.
+    pub yaw_angle_deg: f64,
+    /// F_CBC (> 0: the ball drives the cage).
+    pub cage_force_n: f64,
+    /// "front" | "back" | "floating".
+    pub pocket: &'static str,
+    /// Losses of this ball.
+    pub power_loss_w: f64,
+}
+
+/// The report's name of a pocket regime.
+fn pocket_name(pocket: PocketRegime) -> &'static str {
+    match pocket {
+        PocketRegime::Wall(s) if s > 0.0 => "front",
+        PocketRegime::Wall(_) => "back",
+        PocketRegime::Floating => "floating",
+        PocketRegime::Unknown => "unknown",
+    }
 }
 
 /// The steady heat balance solved with the kinematics (docs/model.md §14).
@@ -585,12 +637,7 @@ impl Report {
                 drag_force_n: d.drag_force,
                 power_loss_w: d.power.total(),
                 unbalanced_moment_nm: d.unbalanced_moment,
-                pocket: match d.pocket {
-                    PocketRegime::Wall(s) if s > 0.0 => "front",
-                    PocketRegime::Wall(_) => "back",
-                    PocketRegime::Floating => "floating",
-                    PocketRegime::Unknown => "unknown",
-                },
+                pocket: pocket_name(d.pocket),
                 rolling_cage_speed_ratio: d.rolling_cage_speed.map(ratio),
             });
             for c in b.contacts.iter_mut() {
@@ -648,6 +695,26 @@ impl Report {
             unbalanced_moment_power_w: solution.unbalanced_moment_power,
             energy_balance_error: solution.energy_balance_error,
             coupling_iterations: solution.status.iterations,
+            sliding_state: solution.sliding_state.as_ref().map(|s| SlidingStateReport {
+                other_state_time_share: s.other_share,
+                other_cage_speed_ratio: ratio(s.other_cage_speed),
+                cage_torque_nm: s.torque,
+                other_cage_torque_nm: s.other_torque,
+                power_loss_w: s.power_w,
+                other_power_loss_w: s.other_power_w,
+                other_balls: s
+                    .other_balls
+                    .iter()
+                    .map(|b| SlidingBallReport {
+                        angular_speed_rad_s: b.angular_speed,
+                        pitch_angle_deg: b.pitch_angle.to_degrees(),
+                        yaw_angle_deg: b.yaw_angle.to_degrees(),
+                        cage_force_n: b.cage_force,
+                        pocket: pocket_name(b.pocket),
+                        power_loss_w: b.power.total(),
+                    })
+                    .collect(),
+            }),
             heat_balance: solution.heat_balance.map(|h| {
                 let t = &h.network.temperatures;
                 let spec = case
@@ -702,6 +769,16 @@ impl Report {
                 ratio(solution.cage_speed),
                 ratio(solution.pure_rolling_cage_speed),
                 solution.hypothesis
+            ));
+        }
+        if let Some(sliding) = &solution.sliding_state {
+            report.diagnostics.push(format!(
+                "the cage chatters across a jump of its torque (a Filippov sliding state, docs/model.md §8.4): the balls spend {:.1} % of the time in another state (cage torque {:+.3e} N m against {:+.3e} N m of the state reported, bearing power {:.1} W against {:.1} W); the balls reported are the state of the larger share, the totals are time means (kinematics.sliding_state)",
+                100.0 * sliding.other_share,
+                sliding.other_torque,
+                sliding.torque,
+                sliding.other_power_w,
+                sliding.power_w
             ));
         }
         report

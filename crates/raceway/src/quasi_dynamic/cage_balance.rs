@@ -15,6 +15,11 @@
 //! in the limit of many balls changing together), which is what the bracket is for. The
 //! balance holds when |T| ≤ 10⁻⁹ (Σ_j |T_j| + |T_land|) (plus the torque of the ball solves'
 //! force resolution); a cage speed is reported as converged only at |T| ≤ 10⁻⁶ of that.
+//!
+//! Where T jumps across zero (the balls change branch) and neither the branch across the jump
+//! nor a mixture of balls on the two branches has a root, the cage chatters across the jump:
+//! the result is the Filippov sliding state of `sliding_state`, the two states with the share
+//! of time that makes the mean torque vanish.
 
 use super::hypothesis::{KNOWN_MINIMA, KnownMinimum, PocketRegime};
 use super::{BallForceModel, BallKinematics, BallStart, KinematicHypothesis, QuasiDynamicProblem};
@@ -69,6 +74,19 @@ pub(super) struct CageEvaluation {
     pub(super) land_torque: f64,
     /// Σ_j |T_j| + |T_land| + the resolution floor: the scale of the cage torque [N m].
     pub(super) torque_scale: f64,
+    /// A Filippov sliding state at a jump of T across zero (docs/model.md §8.4): the cage
+    /// chatters across the jump; these motions are the state it spends most of its time in,
+    /// `sliding.other` the state across the jump and `sliding.share` the time in it. `torque`
+    /// and `torque_scale` are then the time means; the other fields are the main state's.
+    pub(super) sliding: Option<Box<Sliding>>,
+}
+
+/// The other state of a sliding cage and the share of time θ in it, θ = T/(T − T_other) with T
+/// and T_other the torques either side of the jump, so that the time-mean torque vanishes.
+#[derive(Clone, Debug)]
+pub(super) struct Sliding {
+    pub(super) other: CageEvaluation,
+    pub(super) share: f64,
 }
 
 impl CageEvaluation {
@@ -169,6 +187,7 @@ impl QuasiDynamicProblem {
             land_force: resultant,
             land_torque,
             torque_scale: scale + land_torque.abs(),
+            sliding: None,
         }
     }
 
@@ -253,16 +272,27 @@ impl QuasiDynamicProblem {
                         .map(|found| (found, other))
                 });
                 if retried.is_none()
-                    && let Some(sides) = sides
+                    && let Some(sides) = &sides
                 {
-                    retried = self.mixed_root(qs, &set, &sides);
+                    retried = self.mixed_root(qs, &set, sides);
                 }
-                match retried {
-                    Some((found, other)) => {
+                match (retried, sides) {
+                    (Some((found, other)), _) => {
                         starts.copy_from_slice(&other);
                         found
                     }
-                    None => return Err(message),
+                    // No branch and no mixture of branches balances the cage: the cage
+                    // chatters across the jump, the Filippov sliding state.
+                    (None, Some(sides)) => match sliding_state(*sides) {
+                        Some(x) => {
+                            for (s, m) in starts.iter_mut().zip(&x.motions) {
+                                *s = BallStart::from_solution(m);
+                            }
+                            (x, Vec::new())
+                        }
+                        None => return Err(message),
+                    },
+                    (None, None) => return Err(message),
                 }
             }
         };
@@ -359,8 +389,16 @@ impl QuasiDynamicProblem {
     }
 
     /// The dissipation of the balls (contacts, pocket, drag) and the land of an evaluation
-    /// \[W\] (the steady states are compared by it).
+    /// \[W\] (the steady states are compared by it); of a sliding state, the time mean.
     pub(super) fn bearing_power(&self, e: &CageEvaluation) -> f64 {
+        match &e.sliding {
+            Some(s) => (1.0 - s.share) * self.state_power(e) + s.share * self.state_power(&s.other),
+            None => self.state_power(e),
+        }
+    }
+
+    /// [`Self::bearing_power`] of the state of the motions alone.
+    fn state_power(&self, e: &CageEvaluation) -> f64 {
         let speeds = self.quasi_static.speeds();
         let guide = match self.cage.guidance {
             CageGuidance::InnerRing => speeds.inner,
@@ -587,6 +625,37 @@ impl QuasiDynamicProblem {
         }
         Ok((x, solved))
     }
+}
+
+/// The Filippov sliding state of a jump of the cage torque across zero (Filippov 1988, §4 of
+/// ch. 2: on a discontinuity surface whose two sides both point at it, the motion slides along
+/// it with the convex combination of the two vector fields that is tangent to it). Here the
+/// surface is the cage speed ω* of the jump and the field the cage's angular acceleration,
+/// J ω̇_c = T(ω_c): T₊ > 0 below ω*, T₋ < 0 above, so the cage is driven back to ω* from both
+/// sides and stays there, the balls switching between the two states so that the time-mean
+/// torque (1 − θ)T₊ + θT₋ vanishes, θ = T₊/(T₊ − T₋) the share of time above. `sides` are the
+/// evaluations at the ends of the bracket that isolated the jump (T > 0 below, T < 0 above).
+/// The state returned carries the motions of the side with the larger share and the other
+/// side in `sliding`; None unless T₊ > 0 > T₋ and every ball converged on both sides.
+fn sliding_state((below, above): (CageEvaluation, CageEvaluation)) -> Option<CageEvaluation> {
+    let (t_plus, t_minus) = (below.torque, above.torque);
+    if !(t_plus > 0.0 && t_minus < 0.0)
+        || below.failed_ball().is_some()
+        || above.failed_ball().is_some()
+    {
+        return None;
+    }
+    let above_share = t_plus / (t_plus - t_minus);
+    let (mut main, other, share) = if above_share >= 0.5 {
+        (above, below, 1.0 - above_share)
+    } else {
+        (below, above, above_share)
+    };
+    let mix = |a: f64, b: f64| (1.0 - share) * a + share * b;
+    main.torque = mix(main.torque, other.torque);
+    main.torque_scale = mix(main.torque_scale, other.torque_scale);
+    main.sliding = Some(Box::new(Sliding { other, share }));
+    Some(main)
 }
 
 /// Why a cage root search stopped.

@@ -87,6 +87,65 @@ impl QuasiDynamicProblem {
         })
     }
 
+    /// The kinematics on the race-control geometry alone, not fed back to the quasi-static
+    /// model: the first step of the coupled iteration (docs/model.md §8.5), what the hypothesis
+    /// gives before its tangential loading moves the geometry. Converged when every ball's
+    /// hypothesis, the cage balance and the energy balance hold on that geometry; the status
+    /// residual is the coupling change the state would cause (how far it is from a coupled
+    /// state), its tolerance infinite (no coupling is claimed). The reported tangential loading
+    /// is None.
+    pub fn solve_uncoupled(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
+        let race_control = self.quasi_static.solve(solver);
+        if !race_control.status.converged() {
+            let message = format!(
+                "the race-control quasi-static solution failed: {}",
+                race_control.status.message
+            );
+            return self.failed(race_control, Termination::QuasiStaticFailed, message);
+        }
+        let pure_rolling = race_control.cage_speed;
+        let mut starts: Vec<BallStart> = race_control
+            .balls
+            .iter()
+            .map(|b| BallForceModel::start(b).into())
+            .collect();
+        let (lo, hi) = self.cage_speed_range();
+        let guess = pure_rolling.clamp(lo, hi);
+        let check = if self.options.hypothesis == KinematicHypothesis::PowerMinimisation {
+            GlobalCheck::Discover
+        } else {
+            GlobalCheck::None
+        };
+        let given = self.options.hypothesis == KinematicHypothesis::RaceControl;
+        let evaluation = if given {
+            let set = self.ball_set(&race_control);
+            Ok(self.evaluate_cage(&race_control, &set, pure_rolling, &starts, true))
+        } else {
+            self.solve_cage(&race_control, guess, &mut starts, check)
+        };
+        match evaluation {
+            Ok(e) => {
+                let produced = self.tangential_loading(&race_control, &e);
+                let change = coupling_residual(
+                    &race_control,
+                    &race_control_loading(&race_control),
+                    &produced,
+                );
+                let status = Outcome::converged_after(0, change, f64::INFINITY);
+                solution::assemble(
+                    self,
+                    race_control.clone(),
+                    race_control,
+                    e,
+                    None,
+                    pure_rolling,
+                    status,
+                )
+            }
+            Err(message) => self.failed(race_control, Termination::CageNotConverged, message),
+        }
+    }
+
     /// The coupled iteration from the quasi-static start or from `previous`, the other steady
     /// states checked on the first geometry as `check` says.
     pub(super) fn solve_coupled(
@@ -431,8 +490,23 @@ impl QuasiDynamicProblem {
         solution
     }
 
-    /// The meridian-plane tangential forces of the kinematics for the quasi-static model.
+    /// The meridian-plane tangential forces of the kinematics for the quasi-static model; of a
+    /// sliding cage, their time mean over its two states.
     pub(super) fn tangential_loading(
+        &self,
+        qs: &QuasiStaticSolution,
+        evaluation: &CageEvaluation,
+    ) -> TangentialLoading {
+        let mut loading = self.state_loading(qs, evaluation);
+        if let Some(sliding) = &evaluation.sliding {
+            let other = self.state_loading(qs, &sliding.other);
+            blend(&mut loading, &other, 1.0 - sliding.share);
+        }
+        loading
+    }
+
+    /// [`Self::tangential_loading`] of the state of the motions alone.
+    fn state_loading(
         &self,
         qs: &QuasiStaticSolution,
         evaluation: &CageEvaluation,

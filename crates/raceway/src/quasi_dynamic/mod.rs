@@ -11,7 +11,9 @@
 //!    μF (D_r/2) sign(ω_guide − ω_c) of the short journal under the resultant F_cCR of the
 //!    pocket forces (eqs. 7–13; the resultant is taken from the forces themselves rather than
 //!    the paper's approximation with the angle u), is solved for ω_c by secant steps started at
-//!    ω_c,pr and Illinois once bracketed, within the ring speeds;
+//!    ω_c,pr and Illinois once bracketed, within the ring speeds; where T jumps across zero
+//!    and no state balances it, the cage chatters across the jump and the result is the time
+//!    mean of the two states (a Filippov sliding state, `SlidingState`);
 //! 3. the quasi-static equilibrium is solved again with the centrifugal force of ω_c and the
 //!    meridian-plane tangential forces of every contact and pocket
 //!    ([`crate::quasi_static::TangentialLoading`]); steps 2–3 repeat until the contact loads
@@ -38,7 +40,7 @@ pub use hypothesis::{BallKinematics, BallStart, KinematicHypothesis, PocketRegim
 
 pub use coupling::FIRST_PASS_QUADRATURE;
 pub use heat_coupling::{HeatBalanceState, heat_sources, network_input};
-pub use solution::{BallSolution, CageState, PowerLoss, QuasiDynamicSolution};
+pub use solution::{BallSolution, CageState, PowerLoss, QuasiDynamicSolution, SlidingState};
 
 use crate::cage::Cage;
 use crate::error::{Error, Param, Result};

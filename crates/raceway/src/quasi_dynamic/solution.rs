@@ -164,6 +164,9 @@ pub struct QuasiDynamicSolution {
     pub tangential_loading: Option<TangentialLoading>,
     /// The steady heat balance (docs/model.md §9), when the problem solves one.
     pub heat_balance: Option<super::HeatBalanceState>,
+    /// A cage chattering across a jump of its torque (docs/model.md §8.4): the balls' other
+    /// state and its share of time; None for a cage that balances in one state.
+    pub sliding_state: Option<SlidingState>,
 }
 
 /// Pitch and yaw of ω in the reported convention.
@@ -172,6 +175,138 @@ fn axis_angles(omega: &Vector3<f64>) -> (f64, f64) {
     let pitch = (s * omega.y).atan2(-s * omega.x);
     let yaw = (-s * omega.z).atan2(omega.x.hypot(omega.y));
     (pitch, yaw)
+}
+
+/// The totals of one state of the balls and the cage on a quasi-static geometry.
+struct StateTotals {
+    balls: Vec<BallSolution>,
+    power: PowerLoss,
+    /// Torque of the bearing on the inner and outer ring [N m].
+    ring_torque: [f64; 2],
+    unbalanced_power: f64,
+    /// The cage balance recomputed from the reported forces and its scale [N m].
+    torque: f64,
+    torque_scale: f64,
+    cage_slip: f64,
+}
+
+impl StateTotals {
+    fn of(
+        problem: &QuasiDynamicProblem,
+        tribology: &[BallForceModel],
+        quasi_static: &QuasiStaticSolution,
+        evaluation: &CageEvaluation,
+    ) -> Self {
+        let speeds = problem.quasi_static.speeds();
+        let cage_speed = evaluation.cage_speed;
+        let mut power = PowerLoss::default();
+        let mut ring_torque = [0.0; 2];
+        let mut unbalanced_power = 0.0;
+        let balls: Vec<BallSolution> = tribology
+            .iter()
+            .zip(&evaluation.motions)
+            .zip(&quasi_static.balls)
+            .map(|((ball, motion), result)| {
+                let b = ball_dynamics(ball, motion, result.index, result.azimuth, cage_speed);
+                power.add(&b.power);
+                ring_torque[0] += motion.forces.ring_torque[0];
+                ring_torque[1] += motion.forces.ring_torque[1];
+                let spin = motion.omega + Vector3::x() * cage_speed;
+                unbalanced_power += spin.dot(&motion.forces.total_moment());
+                b
+            })
+            .collect();
+        // The land's reaction on its ring, and its loss.
+        let guide_speed = match problem.cage.guidance {
+            CageGuidance::InnerRing => speeds.inner,
+            CageGuidance::OuterRing => speeds.outer,
+            CageGuidance::Ball => cage_speed,
+        };
+        match problem.cage.guidance {
+            CageGuidance::InnerRing => ring_torque[0] -= evaluation.land_torque,
+            CageGuidance::OuterRing => ring_torque[1] -= evaluation.land_torque,
+            CageGuidance::Ball => {}
+        }
+        let land_radius = problem.cage.journal.map_or(0.0, |j| j.land_diameter / 2.0);
+        power.land_w =
+            evaluation.land.friction_force * land_radius * (guide_speed - cage_speed).abs();
+        // The cage balance recomputed from the reported forces:
+        // Σ_j e_x·(p_j × F_on_cage,j) + T_land. Its scale: the torques, and the resolution of
+        // the ball solves ([`super::cage_balance::torque_floor`]).
+        let mut torque = evaluation.land_torque;
+        let mut torque_scale = evaluation.land_torque.abs();
+        for (motion, ball) in evaluation.motions.iter().zip(tribology) {
+            let f = &motion.forces;
+            let on_cage = Vector3::z() * f.cage_force - f.pocket_friction;
+            let t = f.pocket_point.cross(&on_cage).x;
+            torque += t;
+            torque_scale += t.abs() + super::cage_balance::torque_floor(ball);
+        }
+        let slips: Vec<f64> = balls
+            .iter()
+            .filter_map(|b| b.rolling_cage_speed)
+            .filter(|w| *w != 0.0)
+            .map(|w| 1.0 - cage_speed / w)
+            .collect();
+        let cage_slip = if slips.is_empty() {
+            0.0
+        } else {
+            slips.iter().sum::<f64>() / slips.len() as f64
+        };
+        Self {
+            balls,
+            power,
+            ring_torque,
+            unbalanced_power,
+            torque,
+            torque_scale,
+            cage_slip,
+        }
+    }
+
+    /// (1 − θ) self + θ other, the time mean of a sliding cage's two states (the balls stay
+    /// this state's).
+    fn mix(&mut self, other: &Self, share: f64) {
+        let mix = |a: f64, b: f64| (1.0 - share) * a + share * b;
+        let (p, q) = (&mut self.power, &other.power);
+        p.sliding_w = mix(p.sliding_w, q.sliding_w);
+        p.asperity_w = mix(p.asperity_w, q.asperity_w);
+        p.rolling_w = mix(p.rolling_w, q.rolling_w);
+        p.pocket_w = mix(p.pocket_w, q.pocket_w);
+        p.drag_w = mix(p.drag_w, q.drag_w);
+        p.land_w = mix(p.land_w, q.land_w);
+        for k in 0..2 {
+            self.ring_torque[k] = mix(self.ring_torque[k], other.ring_torque[k]);
+        }
+        self.unbalanced_power = mix(self.unbalanced_power, other.unbalanced_power);
+        self.torque = mix(self.torque, other.torque);
+        self.torque_scale = mix(self.torque_scale, other.torque_scale);
+        self.cage_slip = mix(self.cage_slip, other.cage_slip);
+    }
+}
+
+/// A cage that chatters across a jump of its torque (a Filippov sliding state,
+/// docs/model.md §8.4): the balls spend the share `other_share` of the time in the state
+/// `other_balls` and the rest in the state reported as the solution's balls; the solution's
+/// totals (losses, ring torques, drive power, cage balance, land, slip) are the time means.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SlidingState {
+    /// θ, the share of time in the other state.
+    pub other_share: f64,
+    /// The cage speed at which the other state was solved [rad/s] (the jump lies between it
+    /// and the solution's, within 10⁻⁶ of the range of cage speeds).
+    pub other_cage_speed: f64,
+    /// The cage torque of the reported state and of the other one [N m] (of opposite signs:
+    /// the cage is driven back to the jump from both sides).
+    pub torque: f64,
+    /// See `torque`.
+    pub other_torque: f64,
+    /// Bearing power of the reported state and of the other one \[W\].
+    pub power_w: f64,
+    /// See `power_w`.
+    pub other_power_w: f64,
+    /// Every ball in the other state.
+    pub other_balls: Vec<BallSolution>,
 }
 
 pub(super) fn assemble(
@@ -186,37 +321,56 @@ pub(super) fn assemble(
     let tribology = problem.ball_models(&quasi_static);
     let speeds = problem.quasi_static.speeds();
     let cage_speed = evaluation.cage_speed;
-    let mut power = PowerLoss::default();
-    let mut ring_torque = [0.0; 2];
-    let mut unbalanced_power = 0.0;
-    let balls: Vec<BallSolution> = tribology
-        .iter()
-        .zip(&evaluation.motions)
-        .zip(&quasi_static.balls)
-        .map(|((ball, motion), result)| {
-            let b = ball_dynamics(ball, motion, result.index, result.azimuth, cage_speed);
-            power.add(&b.power);
-            ring_torque[0] += motion.forces.ring_torque[0];
-            ring_torque[1] += motion.forces.ring_torque[1];
-            let spin = motion.omega + Vector3::x() * cage_speed;
-            unbalanced_power += spin.dot(&motion.forces.total_moment());
-            b
-        })
-        .collect();
-    // The land's reaction on its ring, and its loss.
-    let guidance = problem.cage.guidance;
-    let guide_speed = match guidance {
-        CageGuidance::InnerRing => speeds.inner,
-        CageGuidance::OuterRing => speeds.outer,
-        CageGuidance::Ball => cage_speed,
-    };
-    match guidance {
-        CageGuidance::InnerRing => ring_torque[0] -= evaluation.land_torque,
-        CageGuidance::OuterRing => ring_torque[1] -= evaluation.land_torque,
-        CageGuidance::Ball => {}
+    let mut totals = StateTotals::of(problem, &tribology, &quasi_static, &evaluation);
+    let mut failed_ball = evaluation.failed_ball().map(|j| {
+        (
+            j,
+            evaluation.motions[j].residual,
+            evaluation.motions[j].iterations,
+        )
+    });
+    let mut sliding_state = None;
+    if let Some(sliding) = &evaluation.sliding {
+        let other = StateTotals::of(problem, &tribology, &quasi_static, &sliding.other);
+        failed_ball = failed_ball.or_else(|| {
+            let m = &sliding.other.motions;
+            sliding
+                .other
+                .failed_ball()
+                .map(|j| (j, m[j].residual, m[j].iterations))
+        });
+        sliding_state = Some(SlidingState {
+            other_share: sliding.share,
+            other_cage_speed: sliding.other.cage_speed,
+            torque: totals.torque,
+            other_torque: other.torque,
+            power_w: totals.power.total(),
+            other_power_w: other.power.total(),
+            other_balls: other.balls.clone(),
+        });
+        totals.mix(&other, sliding.share);
     }
-    let land_radius = problem.cage.journal.map_or(0.0, |j| j.land_diameter / 2.0);
-    power.land_w = evaluation.land.friction_force * land_radius * (guide_speed - cage_speed).abs();
+    let mix = |a: f64, b: f64| match &evaluation.sliding {
+        Some(s) => (1.0 - s.share) * a + s.share * b,
+        None => a,
+    };
+    let other = evaluation.sliding.as_ref().map(|s| &s.other);
+    let land = evaluation.land;
+    let land_force_components = match other {
+        Some(o) => [
+            mix(evaluation.land_force[0], o.land_force[0]),
+            mix(evaluation.land_force[1], o.land_force[1]),
+        ],
+        None => evaluation.land_force,
+    };
+    let land_torque = mix(evaluation.land_torque, other.map_or(0.0, |o| o.land_torque));
+    let friction_force = mix(
+        land.friction_force,
+        other.map_or(0.0, |o| o.land.friction_force),
+    );
+    let (power, ring_torque, unbalanced_power) =
+        (totals.power, totals.ring_torque, totals.unbalanced_power);
+    let (torque, torque_scale) = (totals.torque, totals.torque_scale);
     let drive_power = -(ring_torque[0] * speeds.inner + ring_torque[1] * speeds.outer);
     let losses = power.total();
     let energy_balance_error = if losses > 0.0 {
@@ -224,42 +378,18 @@ pub(super) fn assemble(
     } else {
         0.0
     };
-    // The cage balance recomputed from the reported forces: Σ_j e_x·(p_j × F_on_cage,j) + T_land.
-    // Its scale: the torques, and the resolution of the ball solves
-    // ([`super::cage_balance::torque_floor`]).
-    let mut torque = evaluation.land_torque;
-    let mut torque_scale = evaluation.land_torque.abs();
-    for (motion, ball) in evaluation.motions.iter().zip(&tribology) {
-        let f = &motion.forces;
-        let on_cage = Vector3::z() * f.cage_force - f.pocket_friction;
-        let t = f.pocket_point.cross(&on_cage).x;
-        torque += t;
-        torque_scale += t.abs() + super::cage_balance::torque_floor(ball);
-    }
     let torque_relative = if torque_scale > 0.0 {
         torque.abs() / torque_scale
     } else {
         0.0
     };
-    let slips: Vec<f64> = balls
-        .iter()
-        .filter_map(|b| b.rolling_cage_speed)
-        .filter(|w| *w != 0.0)
-        .map(|w| 1.0 - cage_speed / w)
-        .collect();
-    let cage_slip = if slips.is_empty() {
-        0.0
-    } else {
-        slips.iter().sum::<f64>() / slips.len() as f64
-    };
     let status = verify(
         problem,
         status,
-        &evaluation,
+        failed_ball,
         torque_relative,
         energy_balance_error,
     );
-    let land = evaluation.land;
     QuasiDynamicSolution {
         status,
         hypothesis: problem.options.hypothesis,
@@ -271,25 +401,26 @@ pub(super) fn assemble(
             0.0
         },
         cage: CageState {
-            guidance,
-            land_force: evaluation.land_force[0].hypot(evaluation.land_force[1]),
-            land_force_components: evaluation.land_force,
+            guidance: problem.cage.guidance,
+            land_force: land_force_components[0].hypot(land_force_components[1]),
+            land_force_components,
             sommerfeld: land.sommerfeld,
             eccentricity: land.eccentricity,
             friction_coefficient: land.friction_coefficient,
-            friction_force: land.friction_force,
-            land_torque: evaluation.land_torque,
+            friction_force,
+            land_torque,
             torque_residual: torque,
             torque_residual_relative: torque_relative,
         },
-        balls,
+        balls: totals.balls,
         power,
         friction_torque: -ring_torque[0],
         outer_friction_torque: -ring_torque[1],
         drive_power,
         unbalanced_moment_power: unbalanced_power,
         energy_balance_error,
-        cage_slip,
+        cage_slip: totals.cage_slip,
+        sliding_state,
         tangential_loading,
         quasi_static,
         race_control,
@@ -304,7 +435,7 @@ pub(super) fn assemble(
 fn verify(
     problem: &QuasiDynamicProblem,
     status: Outcome,
-    evaluation: &CageEvaluation,
+    failed_ball: Option<(usize, f64, usize)>,
     torque_relative: f64,
     energy_balance_error: f64,
 ) -> Outcome {
@@ -320,14 +451,11 @@ fn verify(
             message,
         )
     };
-    if let Some(j) = evaluation.failed_ball() {
-        let m = &evaluation.motions[j];
+    if let Some((j, residual, iterations)) = failed_ball {
         return fail(format!(
-            "the kinematics of ball {} do not satisfy the {} (residual {:.3e}, {} iterations)",
+            "the kinematics of ball {} do not satisfy the {} (residual {residual:.3e}, {iterations} iterations)",
             j + 1,
             problem.options.hypothesis,
-            m.residual,
-            m.iterations
         ));
     }
     if torque_relative.is_nan() || torque_relative > CAGE_TOLERANCE {
