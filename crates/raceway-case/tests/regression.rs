@@ -217,10 +217,11 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
 ///   to 10⁻¹², lies in (0, 0.5], and the reported time-mean cage residual is ≤ 10⁻⁶ of its scale;
 /// - the other state was solved within 2·10⁻⁶ ω_i of the reported cage speed (the jump is
 ///   isolated; measured 0.0074 rad/s = 9.8·10⁻⁷ ω_i);
-/// - the energy balance of the time means closes to 10⁻⁵ (measured 1.0·10⁻⁷), which holds only
-///   if every mixed total is consistent: each state alone is off by its cage torque's power
-///   ω_c T (−0.029 and +1.124 N m at 2 929 rad/s against 2 063 W of losses: 4 % and 160 %),
-///   asserted above 10⁻² for the other state's;
+/// - the energy balance closes to 10⁻⁵: `energy_balance_error` is there the largest of each
+///   state's own identity, drive − losses − unbalanced = ω_c T with its cage torque T, and the
+///   balance of the time means (measured 1.0·10⁻⁷); the cage term is not small, ω_c T is
+///   −0.029 and +1.124 N m at 2 929 rad/s against 2 063 W of mean losses (4 % and 160 %),
+///   asserted above 10⁻² for the other state's, so a wrong sign or weight fails;
 /// - the reported loss is the θ-mean of the two states' losses to 10⁻¹², and the report
 ///   carries the sliding-state note.
 #[test]

@@ -132,7 +132,8 @@ pub struct KinematicsReport {
 /// The other state of a cage chattering across a jump of its torque.
 #[derive(Clone, Debug, Serialize)]
 pub struct SlidingStateReport {
-    /// Share of time the balls spend in the other state, θ = T/(T − T_other) (< 0.5).
+    /// Share of time the balls spend in the other state, T/(T − T_other) with T the reported
+    /// state's cage torque (≤ 0.5).
     pub other_state_time_share: f64,
     /// ω_c/ω_i at which the other state was solved (within 10⁻⁶ of the range of cage speeds
     /// of the reported one: the jump lies between).

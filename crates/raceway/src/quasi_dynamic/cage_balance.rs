@@ -81,8 +81,9 @@ pub(super) struct CageEvaluation {
     pub(super) sliding: Option<Box<Sliding>>,
 }
 
-/// The other state of a sliding cage and the share of time θ in it, θ = T/(T − T_other) with T
-/// and T_other the torques either side of the jump, so that the time-mean torque vanishes.
+/// The other state of a sliding cage and the share of time s in it, s = T/(T − T_other) with T
+/// the torque of the reported state and T_other the other's (either side of the jump), so that
+/// the time-mean torque (1 − s)T + s T_other vanishes; s ≤ 0.5.
 #[derive(Clone, Debug)]
 pub(super) struct Sliding {
     pub(super) other: CageEvaluation,
@@ -283,15 +284,23 @@ impl QuasiDynamicProblem {
                     }
                     // No branch and no mixture of branches balances the cage: the cage
                     // chatters across the jump, the Filippov sliding state.
-                    (None, Some(sides)) => match sliding_state(*sides) {
-                        Some(x) => {
-                            for (s, m) in starts.iter_mut().zip(&x.motions) {
-                                *s = BallStart::from_solution(m);
+                    (None, Some(sides)) => {
+                        let repelling = sides.0.cage_speed > sides.1.cage_speed;
+                        match sliding_state(*sides) {
+                            Some(x) => {
+                                for (s, m) in starts.iter_mut().zip(&x.motions) {
+                                    *s = BallStart::from_solution(m);
+                                }
+                                (x, Vec::new())
                             }
-                            (x, Vec::new())
+                            None if repelling => {
+                                return Err(format!(
+                                    "{message}; the jump repels the cage (T < 0 below it, T > 0 above), so no sliding state holds it there either"
+                                ));
+                            }
+                            None => return Err(message),
                         }
-                        None => return Err(message),
-                    },
+                    }
                     (None, None) => return Err(message),
                 }
             }
@@ -395,6 +404,16 @@ impl QuasiDynamicProblem {
             Some(s) => (1.0 - s.share) * self.state_power(e) + s.share * self.state_power(&s.other),
             None => self.state_power(e),
         }
+    }
+
+    /// Whether two evaluations are sliding states at the same jump (their cage speeds within
+    /// 2·10⁻⁶ of the range: the jump is isolated to 10⁻⁶): their mean powers differ by where the
+    /// ends of the bracket fell, not by a state.
+    pub(super) fn same_jump(&self, a: &CageEvaluation, b: &CageEvaluation) -> bool {
+        let (lo, hi) = self.cage_speed_range();
+        a.sliding.is_some()
+            && b.sliding.is_some()
+            && (a.cage_speed - b.cage_speed).abs() <= 2e-6 * (hi - lo)
     }
 
     /// [`Self::bearing_power`] of the state of the motions alone.
@@ -517,24 +536,9 @@ impl QuasiDynamicProblem {
                             .map(|e| e.motions.iter().map(BallStart::from_solution).collect());
                         let side = |v: f64| solved.iter().find(|e| e.cage_speed == v).cloned();
                         let sides = side(a).zip(side(b));
-                        // What a cage chattering across the jump would average (a Filippov
-                        // sliding state): the share of time in the state with T < 0 that
-                        // balances the mean torque, and the mean of the two states' power.
-                        let share = ta / (ta - tb);
-                        let average = match &sides {
-                            Some((sa, sb)) => {
-                                let (pa, pb) = (self.bearing_power(sa), self.bearing_power(sb));
-                                format!(
-                                    "; a cage chattering across the jump would balance on average with the balls {:.1} % of the time in the state on the braking side (bearing power {pa:.1} W on the driving side, {pb:.1} W on the braking side, mean {:.1} W): a sliding state the solver does not construct (docs/model.md §8.4)",
-                                    100.0 * share,
-                                    (1.0 - share) * pa + share * pb
-                                )
-                            }
-                            None => String::new(),
-                        };
                         return Err(CageFailure::Jump {
                             message: format!(
-                                "the cage torque jumps from {ta:+.3e} to {tb:+.3e} N m at ω_c = {w:.6} rad/s (the ball kinematics change branch): no cage balance there{average}"
+                                "the cage torque jumps from {ta:+.3e} to {tb:+.3e} N m at ω_c = {w:.6} rad/s (the ball kinematics change branch): no cage balance there"
                             ),
                             other,
                             at: far,
@@ -636,10 +640,12 @@ impl QuasiDynamicProblem {
 /// torque (1 − θ)T₊ + θT₋ vanishes, θ = T₊/(T₊ − T₋) the share of time above. `sides` are the
 /// evaluations at the ends of the bracket that isolated the jump (T > 0 below, T < 0 above).
 /// The state returned carries the motions of the side with the larger share and the other
-/// side in `sliding`; None unless T₊ > 0 > T₋ and every ball converged on both sides.
+/// side in `sliding`; None unless the jump attracts the cage (T₊ > 0 at the lower cage speed,
+/// T₋ < 0 at the higher: a repelling jump has no sliding state) and every ball converged on
+/// both sides.
 fn sliding_state((below, above): (CageEvaluation, CageEvaluation)) -> Option<CageEvaluation> {
     let (t_plus, t_minus) = (below.torque, above.torque);
-    if !(t_plus > 0.0 && t_minus < 0.0)
+    if !(t_plus > 0.0 && t_minus < 0.0 && below.cage_speed < above.cage_speed)
         || below.failed_ball().is_some()
         || above.failed_ball().is_some()
     {

@@ -89,11 +89,13 @@ impl QuasiDynamicProblem {
 
     /// The kinematics on the race-control geometry alone, not fed back to the quasi-static
     /// model: the first step of the coupled iteration (docs/model.md §8.5), what the hypothesis
-    /// gives before its tangential loading moves the geometry. Converged when every ball's
-    /// hypothesis, the cage balance and the energy balance hold on that geometry; the status
-    /// residual is the coupling change the state would cause (how far it is from a coupled
-    /// state), its tolerance infinite (no coupling is claimed). The reported tangential loading
-    /// is None.
+    /// gives before its tangential loading moves the geometry, at the problem's temperatures
+    /// (a heat balance of the problem is not solved). Converged when every ball's hypothesis,
+    /// the cage balance and the energy balance hold on that geometry (under race control, the
+    /// quasi-static state only); the status residual is the coupling change the state would
+    /// cause (how far it is from a coupled state), its tolerance infinite (no coupling is
+    /// claimed). The reported tangential loading is None. A diagnostic of the library: the case
+    /// files and reports always solve the coupled point.
     pub fn solve_uncoupled(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
         let race_control = self.quasi_static.solve(solver);
         if !race_control.status.converged() {
@@ -338,6 +340,7 @@ impl QuasiDynamicProblem {
                     &mut other_starts,
                     GlobalCheck::Discover,
                 ) && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
+                    && !self.same_jump(&other, &evaluation)
                 {
                     // A state left before (the coupling from the lower one drifted back to it)
                     // is named once; every switch counts against the budget.

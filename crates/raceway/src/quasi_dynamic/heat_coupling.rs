@@ -62,20 +62,29 @@ pub fn heat_sources(
         bearing.ring_material().density,
     );
     let mut q = HeatSources::default();
-    for ball in &solution.balls {
-        for c in &ball.contacts {
-            let p = c.power();
-            let u_ball = c.rolling_speed + 0.5 * c.film.sliding_speed;
-            let u_race = c.rolling_speed - 0.5 * c.film.sliding_speed;
-            let share = heat_balance.ball_share(rho_b, rho_r, u_ball, u_race);
-            q.balls_w += share * p;
-            match c.ring {
-                Ring::Inner => q.inner_ring_w += (1.0 - share) * p,
-                Ring::Outer => q.outer_ring_w += (1.0 - share) * p,
+    let states = match &solution.sliding_state {
+        Some(s) => vec![
+            (&solution.balls, 1.0 - s.other_share),
+            (&s.other_balls, s.other_share),
+        ],
+        None => vec![(&solution.balls, 1.0)],
+    };
+    for (balls, weight) in states {
+        for ball in balls {
+            for c in &ball.contacts {
+                let p = weight * c.power();
+                let u_ball = c.rolling_speed + 0.5 * c.film.sliding_speed;
+                let u_race = c.rolling_speed - 0.5 * c.film.sliding_speed;
+                let share = heat_balance.ball_share(rho_b, rho_r, u_ball, u_race);
+                q.balls_w += share * p;
+                match c.ring {
+                    Ring::Inner => q.inner_ring_w += (1.0 - share) * p,
+                    Ring::Outer => q.outer_ring_w += (1.0 - share) * p,
+                }
             }
+            q.balls_w += 0.5 * weight * ball.power.pocket_w;
+            q.oil_w += weight * (0.5 * ball.power.pocket_w + ball.power.drag_w);
         }
-        q.balls_w += 0.5 * ball.power.pocket_w;
-        q.oil_w += 0.5 * ball.power.pocket_w + ball.power.drag_w;
     }
     q.oil_w += solution.power.land_w;
     q
@@ -125,7 +134,6 @@ pub fn network_input(
         },
         at.oil,
     );
-    let balls = solution.balls.len().max(1) as f64;
     NetworkInput {
         sources: heat_sources(problem, solution, heat_balance),
         inner_contact_shape_sum: shape[0],
@@ -136,12 +144,19 @@ pub fn network_input(
         outer_face_speed: (speeds.outer - omega_c).abs() * outer_face / 2.0,
         ball_count: bearing.ball_count(),
         ball_diameter: d,
-        ball_surface_speed: solution
-            .balls
-            .iter()
-            .map(|b| b.angular_speed * d / 2.0)
-            .sum::<f64>()
-            / balls,
+        ball_surface_speed: {
+            let mean = |balls: &[super::BallSolution]| {
+                balls.iter().map(|b| b.angular_speed * d / 2.0).sum::<f64>()
+                    / balls.len().max(1) as f64
+            };
+            match &solution.sliding_state {
+                Some(s) => {
+                    (1.0 - s.other_share) * mean(&solution.balls)
+                        + s.other_share * mean(&s.other_balls)
+                }
+                None => mean(&solution.balls),
+            }
+        },
         medium,
         capacity_rate: lubrication.oil_flow * lubrication.inlet_state().density * oil.specific_heat,
         inlet_temperature: lubrication.inlet_temperature,

@@ -72,7 +72,8 @@ pub struct CageState {
     /// Land torque on the cage [N m].
     pub land_torque: f64,
     /// Residual of the cage torque balance (eq. 14), recomputed from the reported ball forces
-    /// and land torque [N m].
+    /// and land torque [N m]; of a sliding cage, the time mean over its two states
+    /// ([`SlidingState`]: the reported balls' own torque is `SlidingState::torque`).
     pub torque_residual: f64,
     /// That residual relative to Σ_j |T_j| + |T_land| (pocket and land torques).
     pub torque_residual_relative: f64,
@@ -120,7 +121,8 @@ pub struct QuasiDynamicSolution {
     /// Convergence of the coupling.
     /// How the coupled iteration ended: residual = the last relative change of the contact loads
     /// and the cage speed (NaN when it failed before a first change), tolerance = the coupling
-    /// tolerance.
+    /// tolerance (infinite from `QuasiDynamicProblem::solve_uncoupled`, which claims no
+    /// coupling).
     pub status: Outcome,
     /// The hypothesis used.
     pub hypothesis: KinematicHypothesis,
@@ -160,7 +162,7 @@ pub struct QuasiDynamicSolution {
     /// balances hold and the torques, forces and powers are consistent (docs/model.md §8.6).
     pub energy_balance_error: f64,
     /// The tangential loading the final quasi-static state was solved with (None for race
-    /// control or a failed point).
+    /// control, a failed point or an uncoupled solve).
     pub tangential_loading: Option<TangentialLoading>,
     /// The steady heat balance (docs/model.md §9), when the problem solves one.
     pub heat_balance: Option<super::HeatBalanceState>,
@@ -264,8 +266,20 @@ impl StateTotals {
         }
     }
 
-    /// (1 − θ) self + θ other, the time mean of a sliding cage's two states (the balls stay
-    /// this state's).
+    /// |drive − losses − unbalanced moment power − ω_c T| / losses of this state alone at cage
+    /// speed `cage_speed` (T its recomputed cage torque).
+    fn energy_identity_error(&self, speeds: crate::Speeds, cage_speed: f64) -> f64 {
+        let drive = -(self.ring_torque[0] * speeds.inner + self.ring_torque[1] * speeds.outer);
+        let losses = self.power.total();
+        if losses > 0.0 {
+            (drive - losses - self.unbalanced_power - cage_speed * self.torque).abs() / losses
+        } else {
+            0.0
+        }
+    }
+
+    /// (1 − s) self + s other (s = `share`), the time mean of a sliding cage's two states (the
+    /// balls stay this state's).
     fn mix(&mut self, other: &Self, share: f64) {
         let mix = |a: f64, b: f64| (1.0 - share) * a + share * b;
         let (p, q) = (&mut self.power, &other.power);
@@ -288,10 +302,14 @@ impl StateTotals {
 /// A cage that chatters across a jump of its torque (a Filippov sliding state,
 /// docs/model.md §8.4): the balls spend the share `other_share` of the time in the state
 /// `other_balls` and the rest in the state reported as the solution's balls; the solution's
-/// totals (losses, ring torques, drive power, cage balance, land, slip) are the time means.
+/// totals (losses, ring torques, drive power, cage balance, land force, friction and torque,
+/// slip) are the time means, the land journal's Sommerfeld number and eccentricity the
+/// reported state's. The cage torque of the reported balls alone is `torque`, not zero: only
+/// the mean balances (`CageState::torque_residual` is the mean's).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlidingState {
-    /// θ, the share of time in the other state.
+    /// The share of time in the other state (≤ 0.5: the reported state is the one of the larger
+    /// share).
     pub other_share: f64,
     /// The cage speed at which the other state was solved [rad/s] (the jump lies between it
     /// and the solution's, within 10⁻⁶ of the range of cage speeds).
@@ -330,8 +348,17 @@ pub(super) fn assemble(
         )
     });
     let mut sliding_state = None;
+    // Of a sliding cage, also each state's own energy identity: with its cage torque T ≠ 0,
+    // drive − losses − unbalanced moment power = ω_c T, the power the state feeds the cage.
+    let mut state_energy_error: f64 = 0.0;
     if let Some(sliding) = &evaluation.sliding {
         let other = StateTotals::of(problem, &tribology, &quasi_static, &sliding.other);
+        for (t, w) in [
+            (&totals, evaluation.cage_speed),
+            (&other, sliding.other.cage_speed),
+        ] {
+            state_energy_error = state_energy_error.max(t.energy_identity_error(speeds, w));
+        }
         failed_ball = failed_ball.or_else(|| {
             let m = &sliding.other.motions;
             sliding
@@ -363,6 +390,7 @@ pub(super) fn assemble(
         ],
         None => evaluation.land_force,
     };
+    let land_force = land_force_components[0].hypot(land_force_components[1]);
     let land_torque = mix(evaluation.land_torque, other.map_or(0.0, |o| o.land_torque));
     let friction_force = mix(
         land.friction_force,
@@ -374,7 +402,7 @@ pub(super) fn assemble(
     let drive_power = -(ring_torque[0] * speeds.inner + ring_torque[1] * speeds.outer);
     let losses = power.total();
     let energy_balance_error = if losses > 0.0 {
-        (drive_power - losses - unbalanced_power).abs() / losses
+        ((drive_power - losses - unbalanced_power).abs() / losses).max(state_energy_error)
     } else {
         0.0
     };
@@ -402,11 +430,16 @@ pub(super) fn assemble(
         },
         cage: CageState {
             guidance: problem.cage.guidance,
-            land_force: land_force_components[0].hypot(land_force_components[1]),
+            land_force,
             land_force_components,
             sommerfeld: land.sommerfeld,
             eccentricity: land.eccentricity,
-            friction_coefficient: land.friction_coefficient,
+            // Of a sliding cage, the mean friction over the mean load (Sommerfeld number and
+            // eccentricity stay the reported state's).
+            friction_coefficient: match (&evaluation.sliding, land_force) {
+                (Some(_), f) if f > 0.0 => friction_force / f,
+                _ => land.friction_coefficient,
+            },
             friction_force,
             land_torque,
             torque_residual: torque,
