@@ -275,3 +275,36 @@ fn a_cage_chattering_across_a_torque_jump_is_a_time_mean_state() {
     let k = report.kinematics.expect("kinematics");
     assert!(k.sliding_state.is_some());
 }
+
+/// The heat of a sliding cage is the time mean of its two states' (docs/model.md §8.4): on the
+/// state of the previous test, with the 35 × 58 × 12 mm ring section and adiabatic seats of the
+/// validation's heat balance added (`[thermal]`), the heat sources of the network sum to the
+/// reported (time-mean) loss to 10⁻¹², while the reported balls' own contacts, pocket and drag
+/// with the land would miss it by their difference from the mean (2 071 against 2 063 W,
+/// asserted above 10⁻³): the sources take both states, weighted by their shares of time.
+#[test]
+fn a_sliding_cage_heats_the_bearing_with_the_mean_of_its_states() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases/regression/acbb-35mm-tp2275-outer-land.toml");
+    let text = std::fs::read_to_string(&path).expect("readable");
+    let head = text.split("[sweep]").next().unwrap_or_default();
+    let text = head.replace("inner_speed_rpm = 28000.0", "inner_speed_rpm = 72000.0")
+        + "\n[bearing]\nbore_mm = 35.0\noutside_diameter_mm = 58.0\nwidth_mm = 12.0\n\n[thermal]\n";
+    let case = raceway_case::parse_case(&text, "<tp2275 outer land with [thermal]>", None)
+        .expect("valid case");
+    let p = case.quasi_dynamic().expect("quasi-dynamic");
+    let s = p.solve_uncoupled(&case.solver);
+    assert!(s.status.converged(), "{:?}", s.status);
+    let sliding = s.sliding_state.as_ref().expect("a sliding state");
+    let heat = p.heat_balance().expect("a heat balance");
+    let q = raceway::quasi_dynamic::heat_sources(p, &s, heat);
+    let total = s.power.total();
+    assert!(
+        (q.total() - total).abs() <= 1e-12 * total,
+        "{} vs {total}",
+        q.total()
+    );
+    let reported_balls: f64 = s.balls.iter().map(|b| b.power.total()).sum::<f64>() + s.power.land_w;
+    assert!((reported_balls - total).abs() > 1e-3 * total);
+    assert!((sliding.power_w - total).abs() > 1e-3 * total);
+}
