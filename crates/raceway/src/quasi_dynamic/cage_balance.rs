@@ -90,6 +90,12 @@ pub(super) struct Sliding {
     pub(super) share: f64,
 }
 
+/// The time mean (1 − s) `main` + s `other` of a quantity of a sliding cage's two states, s the
+/// share of time in the other.
+pub(super) fn time_mean(main: f64, other: f64, share: f64) -> f64 {
+    (1.0 - share) * main + share * other
+}
+
 impl CageEvaluation {
     /// |T| relative to its scale.
     pub(super) fn relative_torque(&self) -> f64 {
@@ -401,7 +407,7 @@ impl QuasiDynamicProblem {
     /// \[W\] (the steady states are compared by it); of a sliding state, the time mean.
     pub(super) fn bearing_power(&self, e: &CageEvaluation) -> f64 {
         match &e.sliding {
-            Some(s) => (1.0 - s.share) * self.state_power(e) + s.share * self.state_power(&s.other),
+            Some(s) => time_mean(self.state_power(e), self.state_power(&s.other), s.share),
             None => self.state_power(e),
         }
     }
@@ -657,9 +663,8 @@ fn sliding_state((below, above): (CageEvaluation, CageEvaluation)) -> Option<Cag
     } else {
         (below, above, above_share)
     };
-    let mix = |a: f64, b: f64| (1.0 - share) * a + share * b;
-    main.torque = mix(main.torque, other.torque);
-    main.torque_scale = mix(main.torque_scale, other.torque_scale);
+    main.torque = time_mean(main.torque, other.torque, share);
+    main.torque_scale = time_mean(main.torque_scale, other.torque_scale, share);
     main.sliding = Some(Box::new(Sliding { other, share }));
     Some(main)
 }

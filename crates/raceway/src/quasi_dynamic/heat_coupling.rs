@@ -10,6 +10,7 @@
 //! next pass starts from the previous solution (a warm start) with the new temperatures,
 //! stepped by Aitken's dynamic relaxation.
 
+use super::cage_balance::time_mean;
 use super::{QuasiDynamicProblem, QuasiDynamicSolution};
 use crate::clearance::{OperatingClearance, Temperatures, operating_clearance};
 use crate::film::OilTemperatures;
@@ -150,10 +151,7 @@ pub fn network_input(
                     / balls.len().max(1) as f64
             };
             match &solution.sliding_state {
-                Some(s) => {
-                    (1.0 - s.other_share) * mean(&solution.balls)
-                        + s.other_share * mean(&s.other_balls)
-                }
+                Some(s) => time_mean(mean(&solution.balls), mean(&s.other_balls), s.other_share),
                 None => mean(&solution.balls),
             }
         },

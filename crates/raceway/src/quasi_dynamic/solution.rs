@@ -2,7 +2,7 @@
 
 use super::QuasiDynamicProblem;
 use super::ball_forces::{BallForceModel, ContactForces};
-use super::cage_balance::{CAGE_TOLERANCE, CageEvaluation};
+use super::cage_balance::{CAGE_TOLERANCE, CageEvaluation, time_mean};
 use super::hypothesis::{BallKinematics, KinematicHypothesis, PocketRegime};
 use crate::cage::CageGuidance;
 use crate::numerics::{Outcome, Termination};
@@ -281,7 +281,7 @@ impl StateTotals {
     /// (1 − s) self + s other (s = `share`), the time mean of a sliding cage's two states (the
     /// balls stay this state's).
     fn mix(&mut self, other: &Self, share: f64) {
-        let mix = |a: f64, b: f64| (1.0 - share) * a + share * b;
+        let mix = |a: f64, b: f64| time_mean(a, b, share);
         let (p, q) = (&mut self.power, &other.power);
         p.sliding_w = mix(p.sliding_w, q.sliding_w);
         p.asperity_w = mix(p.asperity_w, q.asperity_w);
@@ -378,7 +378,7 @@ pub(super) fn assemble(
         totals.mix(&other, sliding.share);
     }
     let mix = |a: f64, b: f64| match &evaluation.sliding {
-        Some(s) => (1.0 - s.share) * a + s.share * b,
+        Some(s) => time_mean(a, b, s.share),
         None => a,
     };
     let other = evaluation.sliding.as_ref().map(|s| &s.other);
