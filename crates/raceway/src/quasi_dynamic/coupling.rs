@@ -99,18 +99,10 @@ impl QuasiDynamicProblem {
     pub fn solve_uncoupled(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
         let race_control = self.quasi_static.solve(solver);
         if !race_control.status.converged() {
-            let message = format!(
-                "the race-control quasi-static solution failed: {}",
-                race_control.status.message
-            );
-            return self.failed(race_control, Termination::QuasiStaticFailed, message);
+            return self.race_control_failed(race_control);
         }
         let pure_rolling = race_control.cage_speed;
-        let mut starts: Vec<BallStart> = race_control
-            .balls
-            .iter()
-            .map(|b| BallForceModel::start(b).into())
-            .collect();
+        let mut starts = cold_starts(&race_control);
         let (lo, hi) = self.cage_speed_range();
         let guess = pure_rolling.clamp(lo, hi);
         let check = if self.options.hypothesis == KinematicHypothesis::PowerMinimisation {
@@ -163,11 +155,7 @@ impl QuasiDynamicProblem {
         };
         let pure_rolling = race_control.cage_speed;
         if !race_control.status.converged() {
-            let message = format!(
-                "the race-control quasi-static solution failed: {}",
-                race_control.status.message
-            );
-            return self.failed(race_control, Termination::QuasiStaticFailed, message);
+            return self.race_control_failed(race_control);
         }
         // A neighbour's kinematics carried to this point's speeds, the first-order predictor
         // of a speed sweep: the cage speed (and the cage speed of the fed-back loading) in
@@ -213,12 +201,11 @@ impl QuasiDynamicProblem {
                     known: b.known,
                 })
                 .collect(),
-            None => race_control
-                .balls
-                .iter()
-                .map(|b| BallStart {
+            None => cold_starts(&race_control)
+                .into_iter()
+                .map(|s| BallStart {
                     discover: check == GlobalCheck::Discover,
-                    ..BallForceModel::start(b).into()
+                    ..s
                 })
                 .collect(),
         };
@@ -444,6 +431,15 @@ impl QuasiDynamicProblem {
         solution
     }
 
+    /// The point whose race-control quasi-static solution failed.
+    fn race_control_failed(&self, race_control: QuasiStaticSolution) -> QuasiDynamicSolution {
+        let message = format!(
+            "the race-control quasi-static solution failed: {}",
+            race_control.status.message
+        );
+        self.failed(race_control, Termination::QuasiStaticFailed, message)
+    }
+
     pub(super) fn failed(
         &self,
         qs: QuasiStaticSolution,
@@ -464,11 +460,7 @@ impl QuasiDynamicProblem {
         iterations: usize,
     ) -> QuasiDynamicSolution {
         let pure_rolling = race_control.cage_speed;
-        let starts: Vec<BallStart> = qs
-            .balls
-            .iter()
-            .map(|b| BallForceModel::start(b).into())
-            .collect();
+        let starts = cold_starts(&qs);
         let set = self.ball_set(&qs);
         let evaluation = self.evaluate_cage(&qs, &set, pure_rolling, &starts, true);
         let status = Outcome::failed(
@@ -541,6 +533,15 @@ impl QuasiDynamicProblem {
             balls,
         }
     }
+}
+
+/// Every ball's cold start from the state `qs` (race-control kinematics, every start of the
+/// global search).
+fn cold_starts(qs: &QuasiStaticSolution) -> Vec<BallStart> {
+    qs.balls
+        .iter()
+        .map(|b| BallForceModel::start(b).into())
+        .collect()
 }
 
 /// The tangential loading a race-control solution carries in its ball equilibria (Jones

@@ -10,7 +10,6 @@
 //! next pass starts from the previous solution (a warm start) with the new temperatures,
 //! stepped by Aitken's dynamic relaxation.
 
-use super::cage_balance::time_mean;
 use super::{QuasiDynamicProblem, QuasiDynamicSolution};
 use crate::clearance::{OperatingClearance, Temperatures, operating_clearance};
 use crate::film::OilTemperatures;
@@ -63,14 +62,7 @@ pub fn heat_sources(
         bearing.ring_material().density,
     );
     let mut q = HeatSources::default();
-    let states = match &solution.sliding_state {
-        Some(s) => vec![
-            (&solution.balls, 1.0 - s.other_share),
-            (&s.other_balls, s.other_share),
-        ],
-        None => vec![(&solution.balls, 1.0)],
-    };
-    for (balls, weight) in states {
+    for (balls, weight) in solution.ball_states() {
         for ball in balls {
             for c in &ball.contacts {
                 let p = weight * c.power();
@@ -145,16 +137,14 @@ pub fn network_input(
         outer_face_speed: (speeds.outer - omega_c).abs() * outer_face / 2.0,
         ball_count: bearing.ball_count(),
         ball_diameter: d,
-        ball_surface_speed: {
-            let mean = |balls: &[super::BallSolution]| {
-                balls.iter().map(|b| b.angular_speed * d / 2.0).sum::<f64>()
-                    / balls.len().max(1) as f64
-            };
-            match &solution.sliding_state {
-                Some(s) => time_mean(mean(&solution.balls), mean(&s.other_balls), s.other_share),
-                None => mean(&solution.balls),
-            }
-        },
+        ball_surface_speed: solution
+            .ball_states()
+            .iter()
+            .map(|(balls, share)| {
+                let sum: f64 = balls.iter().map(|b| b.angular_speed * d / 2.0).sum();
+                share * sum / balls.len().max(1) as f64
+            })
+            .sum(),
         medium,
         capacity_rate: lubrication.oil_flow * lubrication.inlet_state().density * oil.specific_heat,
         inlet_temperature: lubrication.inlet_temperature,

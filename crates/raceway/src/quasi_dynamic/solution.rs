@@ -42,6 +42,20 @@ impl PowerLoss {
             + self.land_w
     }
 
+    /// Every loss times `w`.
+    fn scale(&mut self, w: f64) {
+        for x in [
+            &mut self.sliding_w,
+            &mut self.asperity_w,
+            &mut self.rolling_w,
+            &mut self.pocket_w,
+            &mut self.drag_w,
+            &mut self.land_w,
+        ] {
+            *x *= w;
+        }
+    }
+
     fn add(&mut self, other: &Self) {
         self.sliding_w += other.sliding_w;
         self.asperity_w += other.asperity_w;
@@ -179,6 +193,19 @@ fn axis_angles(omega: &Vector3<f64>) -> (f64, f64) {
     (pitch, yaw)
 }
 
+impl QuasiDynamicSolution {
+    /// The balls of each state the cage runs in with its share of time: the reported balls,
+    /// and those of the other state of a sliding cage ([`SlidingState`]; empty with share 0
+    /// for a cage balanced in one state).
+    pub fn ball_states(&self) -> [(&[BallSolution], f64); 2] {
+        let (other, share) = self
+            .sliding_state
+            .as_ref()
+            .map_or((&[][..], 0.0), |s| (&s.other_balls[..], s.other_share));
+        [(&self.balls[..], 1.0 - share), (other, share)]
+    }
+}
+
 /// The totals of one state of the balls and the cage on a quasi-static geometry.
 struct StateTotals {
     balls: Vec<BallSolution>,
@@ -190,6 +217,11 @@ struct StateTotals {
     torque: f64,
     torque_scale: f64,
     cage_slip: f64,
+    /// The resultant pocket force on the land (y, z) \[N\], the land's friction force \[N\] and
+    /// its torque on the cage [N m].
+    land_force: [f64; 2],
+    land_friction_force: f64,
+    land_torque: f64,
 }
 
 impl StateTotals {
@@ -263,13 +295,21 @@ impl StateTotals {
             torque,
             torque_scale,
             cage_slip,
+            land_force: evaluation.land_force,
+            land_friction_force: evaluation.land.friction_force,
+            land_torque: evaluation.land_torque,
         }
+    }
+
+    /// The power fed by the rings −(T_i ω_i + T_e ω_e) \[W\].
+    fn drive_power(&self, speeds: crate::Speeds) -> f64 {
+        -(self.ring_torque[0] * speeds.inner + self.ring_torque[1] * speeds.outer)
     }
 
     /// |drive − losses − unbalanced moment power − ω_c T| / losses of this state alone at cage
     /// speed `cage_speed` (T its recomputed cage torque).
     fn energy_identity_error(&self, speeds: crate::Speeds, cage_speed: f64) -> f64 {
-        let drive = -(self.ring_torque[0] * speeds.inner + self.ring_torque[1] * speeds.outer);
+        let drive = self.drive_power(speeds);
         let losses = self.power.total();
         if losses > 0.0 {
             (drive - losses - self.unbalanced_power - cage_speed * self.torque).abs() / losses
@@ -281,21 +321,27 @@ impl StateTotals {
     /// (1 − s) self + s other (s = `share`), the time mean of a sliding cage's two states (the
     /// balls stay this state's).
     fn mix(&mut self, other: &Self, share: f64) {
-        let mix = |a: f64, b: f64| time_mean(a, b, share);
-        let (p, q) = (&mut self.power, &other.power);
-        p.sliding_w = mix(p.sliding_w, q.sliding_w);
-        p.asperity_w = mix(p.asperity_w, q.asperity_w);
-        p.rolling_w = mix(p.rolling_w, q.rolling_w);
-        p.pocket_w = mix(p.pocket_w, q.pocket_w);
-        p.drag_w = mix(p.drag_w, q.drag_w);
-        p.land_w = mix(p.land_w, q.land_w);
-        for k in 0..2 {
-            self.ring_torque[k] = mix(self.ring_torque[k], other.ring_torque[k]);
+        let mut power = other.power;
+        power.scale(share);
+        self.power.scale(1.0 - share);
+        self.power.add(&power);
+        let pairs = self
+            .ring_torque
+            .iter_mut()
+            .chain(self.land_force.iter_mut())
+            .zip(other.ring_torque.iter().chain(&other.land_force))
+            .map(|(a, &b)| (a, b))
+            .chain([
+                (&mut self.unbalanced_power, other.unbalanced_power),
+                (&mut self.torque, other.torque),
+                (&mut self.torque_scale, other.torque_scale),
+                (&mut self.cage_slip, other.cage_slip),
+                (&mut self.land_friction_force, other.land_friction_force),
+                (&mut self.land_torque, other.land_torque),
+            ]);
+        for (a, b) in pairs {
+            *a = time_mean(*a, b, share);
         }
-        self.unbalanced_power = mix(self.unbalanced_power, other.unbalanced_power);
-        self.torque = mix(self.torque, other.torque);
-        self.torque_scale = mix(self.torque_scale, other.torque_scale);
-        self.cage_slip = mix(self.cage_slip, other.cage_slip);
     }
 }
 
@@ -377,29 +423,12 @@ pub(super) fn assemble(
         });
         totals.mix(&other, sliding.share);
     }
-    let mix = |a: f64, b: f64| match &evaluation.sliding {
-        Some(s) => time_mean(a, b, s.share),
-        None => a,
-    };
-    let other = evaluation.sliding.as_ref().map(|s| &s.other);
     let land = evaluation.land;
-    let land_force_components = match other {
-        Some(o) => [
-            mix(evaluation.land_force[0], o.land_force[0]),
-            mix(evaluation.land_force[1], o.land_force[1]),
-        ],
-        None => evaluation.land_force,
-    };
-    let land_force = land_force_components[0].hypot(land_force_components[1]);
-    let land_torque = mix(evaluation.land_torque, other.map_or(0.0, |o| o.land_torque));
-    let friction_force = mix(
-        land.friction_force,
-        other.map_or(0.0, |o| o.land.friction_force),
-    );
+    let land_force = totals.land_force[0].hypot(totals.land_force[1]);
     let (power, ring_torque, unbalanced_power) =
         (totals.power, totals.ring_torque, totals.unbalanced_power);
     let (torque, torque_scale) = (totals.torque, totals.torque_scale);
-    let drive_power = -(ring_torque[0] * speeds.inner + ring_torque[1] * speeds.outer);
+    let drive_power = totals.drive_power(speeds);
     let losses = power.total();
     let energy_balance_error = if losses > 0.0 {
         ((drive_power - losses - unbalanced_power).abs() / losses).max(state_energy_error)
@@ -431,17 +460,17 @@ pub(super) fn assemble(
         cage: CageState {
             guidance: problem.cage.guidance,
             land_force,
-            land_force_components,
+            land_force_components: totals.land_force,
             sommerfeld: land.sommerfeld,
             eccentricity: land.eccentricity,
             // Of a sliding cage, the mean friction over the mean load (Sommerfeld number and
             // eccentricity stay the reported state's).
             friction_coefficient: match (&evaluation.sliding, land_force) {
-                (Some(_), f) if f > 0.0 => friction_force / f,
+                (Some(_), f) if f > 0.0 => totals.land_friction_force / f,
                 _ => land.friction_coefficient,
             },
-            friction_force,
-            land_torque,
+            friction_force: totals.land_friction_force,
+            land_torque: totals.land_torque,
             torque_residual: torque,
             torque_residual_relative: torque_relative,
         },
