@@ -708,8 +708,8 @@ impl Report {
                     .iter()
                     .map(|b| SlidingBallReport {
                         angular_speed_rad_s: b.angular_speed,
-                        pitch_angle_deg: b.pitch_angle.to_degrees(),
-                        yaw_angle_deg: b.yaw_angle.to_degrees(),
+                        pitch_angle_deg: to_deg(b.pitch_angle),
+                        yaw_angle_deg: to_deg(b.yaw_angle),
                         cage_force_n: b.cage_force,
                         pocket: pocket_name(b.pocket),
                         power_loss_w: b.power.total(),
