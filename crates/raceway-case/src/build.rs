@@ -15,7 +15,9 @@ use raceway::heat_balance::{HeatBalance, HeatBalanceSpec, Seat, SurfaceConvectio
 use raceway::lubricant::{
     Barus, Density, Houpert, Lubricant, Newtonian, ShearModel, ViscosityModel,
 };
-use raceway::quasi_dynamic::{QuasiDynamicOptions, QuasiDynamicProblem, TribologyOptions};
+use raceway::quasi_dynamic::{
+    KinematicHypothesis, QuasiDynamicOptions, QuasiDynamicProblem, TribologyOptions,
+};
 use raceway::traction::{MAX_POINTS, Quadrature};
 use raceway::{
     Analysis, Bearing, DofControl, LoadCase, Material, ModelOptions, QuasiStaticProblem,
@@ -571,7 +573,7 @@ fn build_quasi_dynamic(
     let quadrature = match &m.traction_quadrature {
         Some(text) => parse_quadrature(text)
             .map_err(|message| c.invalid("model.traction_quadrature", message))?,
-        None => Quadrature::DEFAULT,
+        None => m.kinematics.converged_quadrature(),
     };
     let options = QuasiDynamicOptions {
         hypothesis: m.kinematics,
@@ -741,10 +743,13 @@ fn check_cage_land(
 
 /// `[model] traction_quadrature`: "split-<n>x<m>" or "tensor-<n>x<m>", 2 ≤ n, m ≤ 600.
 fn parse_quadrature(text: &str) -> Result<Quadrature, String> {
+    let (minimising, other) = (
+        KinematicHypothesis::PowerMinimisation.converged_quadrature(),
+        KinematicHypothesis::Equilibrium.converged_quadrature(),
+    );
     let allowed = format!(
-        "\"{text}\" is not a quadrature: expected \"split-<n>x<m>\" or \"tensor-<n>x<m>\" with 2 ≤ n, m ≤ {MAX_POINTS} (the default is \"split-{}x{}\")",
-        Quadrature::DEFAULT.transverse,
-        Quadrature::DEFAULT.rolling
+        "\"{text}\" is not a quadrature: expected \"split-<n>x<m>\" or \"tensor-<n>x<m>\" with 2 ≤ n, m ≤ {MAX_POINTS} (the default is \"split-{}x{}\" under power minimisation, \"split-{}x{}\" otherwise)",
+        minimising.transverse, minimising.rolling, other.transverse, other.rolling
     );
     let (scheme, points) = text.trim().split_once('-').ok_or_else(|| allowed.clone())?;
     let (n, m) = points

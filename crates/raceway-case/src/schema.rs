@@ -371,9 +371,9 @@ pub struct ModelSection {
     /// Relative change of loads and cage speed that ends the coupling.
     #[serde(default = "default_coupling_tolerance")]
     pub coupling_tolerance: f64,
-    /// The traction integral's rule, `"split-<n>x<m>"` (the default, converged) or
-    /// `"tensor-<n>x<m>"` (for comparisons): n points across and m along the rolling direction
-    /// (per piece of the split rule).
+    /// The traction integral's rule, `"split-<n>x<m>"` (the defaults, converged: split 24 × 20
+    /// under power minimisation, 12 × 10 otherwise) or `"tensor-<n>x<m>"` (for comparisons): n
+    /// points across and m along the rolling direction (per piece of the split rule).
     #[serde(default)]
     pub traction_quadrature: Option<String>,
     /// "free" (the ring tilts under its loads: a bearing supporting the shaft alone) |

@@ -275,8 +275,7 @@ impl SweepCase {
 
     fn with_own_hypothesis(&self, mut case: Case) -> Result<Case, CaseError> {
         if let (Some(h), raceway::Analysis::QuasiDynamic(p)) = (self.hypothesis, &case.analysis) {
-            let mut options = *p.options();
-            options.hypothesis = h;
+            let options = p.options().with_hypothesis(h);
             let p = p
                 .clone()
                 .with_options(options)

@@ -65,7 +65,9 @@ fn energy_balance_closes() {
         KinematicHypothesis::PowerMinimisation,
         KinematicHypothesis::Equilibrium,
     ] {
-        let p = with(at(&case, 10_000.0, 10_000.0), |o| o.hypothesis = hypothesis);
+        let p = with(at(&case, 10_000.0, 10_000.0), |o| {
+            *o = o.with_hypothesis(hypothesis)
+        });
         let s = solve(&case, &p);
         assert!(
             s.energy_balance_error < 1e-6,
@@ -118,7 +120,7 @@ fn thrust_at_60000_rpm_matches_the_independent_reference() {
     let case = paper("4pcbb-13.toml");
     let eq = |f: f64| {
         let p = with(at(&case, 60_000.0, f), |o| {
-            o.hypothesis = KinematicHypothesis::Equilibrium
+            *o = o.with_hypothesis(KinematicHypothesis::Equilibrium)
         });
         solve(&case, &p)
     };
@@ -194,7 +196,7 @@ fn hypotheses_agree_for_linear_traction() {
         lubrication.lubricant.shear = ShearModel::Newtonian(Newtonian);
         let qs = p.quasi_static().clone().with_lubrication(lubrication);
         let p = with(p.with_quasi_static(qs).expect("valid"), |o| {
-            o.hypothesis = hypothesis;
+            *o = o.with_hypothesis(hypothesis);
             o.tribology.load_sharing = LoadSharing::FullFilm;
         });
         solve(&case, &p)
@@ -217,7 +219,7 @@ fn hypotheses_agree_for_linear_traction() {
 fn race_control_reproduces_the_quasi_static_solution() {
     let case = paper("4pcbb-1234.toml");
     let p = with(at(&case, 10_000.0, 10_000.0), |o| {
-        o.hypothesis = KinematicHypothesis::RaceControl
+        *o = o.with_hypothesis(KinematicHypothesis::RaceControl)
     });
     let s = solve(&case, &p);
     let qs = p.quasi_static().solve(&case.solver);
@@ -246,7 +248,7 @@ fn unconverged_coupling_is_reported() {
         .with_load_case(LoadCase { dofs })
         .expect("valid load");
     let p = with(base.with_quasi_static(qs).expect("valid"), |o| {
-        o.hypothesis = KinematicHypothesis::Equilibrium;
+        *o = o.with_hypothesis(KinematicHypothesis::Equilibrium);
         o.max_coupling_iterations = 1
     });
     let s = p.solve(&case.solver);
@@ -399,11 +401,11 @@ fn a_failed_analysis_reports_its_own_termination() {
     assert!(json["kinematics"]["coupling_change"].is_null());
 }
 
-/// The first pass of a cold solve (docs/model.md §8.5; equilibrium hypothesis) only supplies
-/// the start: the result equals the single-pass solve with the case's own rule to the coupling
-/// tolerance (10⁻⁴ of the loads and of ω_c; the two converge on the same state from different
-/// sides, so the cage speed and the losses agree to that order), on the two paper bearings.
-/// Power minimisation has no first pass: its solve is the single pass.
+/// The first pass of a cold solve (docs/model.md §8.5: split 6 × 4 under equilibrium, 12 × 10
+/// under power minimisation) only supplies the start: the result equals the single-pass solve
+/// with the case's own rule to the coupling tolerance (10⁻⁴ of the loads and of ω_c; the two
+/// converge on the same state from different sides, so the cage speed and the losses agree to
+/// that order), on the two paper bearings.
 #[test]
 fn first_pass_does_not_change_the_result() {
     let cases = [
@@ -412,8 +414,11 @@ fn first_pass_does_not_change_the_result() {
     ];
     for (name, rpm, fx) in cases {
         let case = paper(name);
-        for hypothesis in [KinematicHypothesis::Equilibrium] {
-            let p = with(at(&case, rpm, fx), |o| o.hypothesis = hypothesis);
+        for hypothesis in [
+            KinematicHypothesis::Equilibrium,
+            KinematicHypothesis::PowerMinimisation,
+        ] {
+            let p = with(at(&case, rpm, fx), |o| *o = o.with_hypothesis(hypothesis));
             let two = solve(&case, &p);
             let one = p.solve_single_pass(&case.solver);
             assert!(
@@ -472,7 +477,9 @@ fn the_coupled_geometry_carries_the_loading_of_its_kinematics() {
             if radial > 0.0 && hypothesis == KinematicHypothesis::PowerMinimisation {
                 continue; // the combined load under power minimisation takes ~7 s
             }
-            let mut p = with(at(&case, rpm, 10_000.0), |o| o.hypothesis = hypothesis);
+            let mut p = with(at(&case, rpm, 10_000.0), |o| {
+                *o = o.with_hypothesis(hypothesis)
+            });
             if radial > 0.0 {
                 let mut dofs = p.quasi_static().load_case().dofs;
                 dofs[1] = DofControl::Load(radial);
@@ -554,19 +561,17 @@ fn continued_to(
 }
 
 /// docs/model.md §8.4–8.5: a point solved alone ends in the family of states a sweep continues
-/// to. The 4PCBB-1234 (F_x = 10 kN, power minimisation) continued from 1 000 rpm has 110.5 W at
-/// 2 000 rpm (β 41.4°), and solved cold 110.5 W (β 40.7°; before the centre cut of the traction
-/// rule was set by the fluid pressure, docs/model.md §7.2, the cold solve's first search found
-/// only a state of 143.7 W and the search on the final geometry had to find this family).
-/// Continued from 1 500 rpm it has 92.4 W at 1 700 rpm; solved cold, the coupling used to end on
-/// a state of 121.0 W on whose own geometry a ball minimum of lower power exists (the search was
-/// made once, before the coupling had settled): a state is now accepted only where that search
-/// finds none, the cold solve leaves the 121.0 W state (named in its diagnostics) and ends on
-/// the continued one (92.4 W). Tolerance: 5 % of the power and 3° of ball 0's β — the two
-/// families (β ≈ 40° and 28°) are 20–30 % apart in power and 12° in β, while within a family
-/// the cold and the continued solves can end on near-degenerate states (at 2 000 rpm 110.49 and
-/// 110.51 W, β 40.7° and 41.4°: the cage speed, 9·10⁻⁴ apart between the families, and the
-/// friction torque do not tell them).
+/// to. The 4PCBB-1234 (F_x = 10 kN, power minimisation) continued from 1 000 rpm has 110.52 W at
+/// 2 000 rpm (β 40.73°), and solved cold the same state; continued from 1 500 rpm it has
+/// 92.414 W at 1 700 rpm (β 41.0°), solved cold 92.414 W (β 41.7°) (measured 2026-12-25 with
+/// the default split 24 × 20, both continuations searched with 12 × 10 first). Before, with the
+/// 12 × 10 rule, the cold solve at 1 700 rpm first ended on a state of 121.0 W on whose own
+/// geometry a ball minimum of lower power exists, and the search on the final geometry had to
+/// leave it (a state is accepted only where that search finds none). Tolerance: 5 % of the
+/// power and 3° of ball 0's β — the two families (β ≈ 40° and 28°) are 20–30 % apart in power
+/// and 12° in β, while within a family the cold and the continued solves can end on
+/// near-degenerate states (at 1 700 rpm 2·10⁻⁶ apart in power and 0.65° in β: the cage speed
+/// and the friction torque do not tell them).
 #[test]
 fn a_point_solved_alone_ends_on_the_continued_state() {
     let case = paper("4pcbb-1234.toml");
@@ -574,17 +579,6 @@ fn a_point_solved_alone_ends_on_the_continued_state() {
         let start = solve(&case, &at(&case, from, 10_000.0));
         let continued = continued_to(&case, start, from, rpm);
         let cold = solve(&case, &at(&case, rpm, 10_000.0));
-        if rpm == 1_700.0 {
-            // The state the cold solve left is named (its power as found when documented).
-            assert!(
-                cold.quasi_static
-                    .diagnostics
-                    .iter()
-                    .any(|d| d.contains("other coupled states exist (121.0 W")),
-                "{:?}",
-                cold.quasi_static.diagnostics
-            );
-        }
         let (pc, pa) = (continued.power.total(), cold.power.total());
         assert!(
             (pa / pc - 1.0).abs() < 0.05,
@@ -602,18 +596,17 @@ fn a_point_solved_alone_ends_on_the_continued_state() {
 
 /// Issue 9: a state moves with the quadrature by no more than the contact criterion (0.2 % in
 /// power, 0.5 % in forces and torques). Points of both paper grids under both hypotheses, solved
-/// with the default split 12 × 10 and continued from that state with split 24 × 20 (a rule 4×
-/// finer; on the hard contacts within 4·10⁻⁶ of 72 × 60 in power, measured): cage speed within
-/// 10⁻³, total power within 0.2 %, friction torque within 0.5 %, ball 0's β within 0.1°. (This
-/// is how a state moves with the rule, not which state a cold solve picks where there are
-/// several: that may change with the rule, docs/model.md §8.4.) Measured (2026-12-24): under
-/// equilibrium at most 1.1·10⁻⁴ in power and 0.002° in β; under power minimisation at most
-/// 0.17 % in power and 0.04° in β (A2 at 6 000 N), except A2 at 3 500 N: 0.50 % in power,
-/// 0.44 % in friction torque, 5.7·10⁻⁴ in cage speed and 0.12° in β (0.58 % and 0.14° against
-/// 48 × 40). OPEN (docs/model.md §7.2): that power minimum moves with the rule because the
-/// derivative integrands, which place it, converge more slowly than the values (at 12 × 10 on
-/// its contacts the gradients are 0.5–1.1 % off, the values 3·10⁻⁴); asserted at its measured
-/// level (0.6 %, 0.15°) so that it cannot grow unseen.
+/// with the hypothesis' default rule and continued from that state with a rule 2× finer in each
+/// direction (split 48 × 40 after power minimisation's 24 × 20, 24 × 20 after equilibrium's
+/// 12 × 10; on the hard contacts 24 × 20 is within 4·10⁻⁶ of 72 × 60 in power, measured): cage
+/// speed within 10⁻³, total power within 0.2 %, friction torque within 0.5 %, ball 0's β within
+/// 0.1°. (This is how a state moves with the rule, not which state a cold solve picks where
+/// there are several: that may change with the rule, docs/model.md §8.4.) Measured
+/// (2026-12-25): under equilibrium at most 1.1·10⁻⁴ in power and 0.002° in β; under power
+/// minimisation at most 0.08 % in power, 0.07 % in friction torque, 10⁻⁴ in cage speed and
+/// 0.02° in β (A2 at 3 500 N). With the 12 × 10 rule power minimisation moved that point by
+/// 0.50 % in power and 0.12° in β (its minimum is placed by the derivative integrals, which
+/// converge more slowly than the values): hence its default of 24 × 20.
 #[test]
 fn reported_quantities_do_not_depend_on_the_rule() {
     use raceway::traction::Quadrature;
@@ -631,13 +624,20 @@ fn reported_quantities_do_not_depend_on_the_rule() {
             KinematicHypothesis::Equilibrium,
         ] {
             let case = paper(file);
-            let p = with(at(&case, rpm, fx), |o| o.hypothesis = hypothesis);
+            let p = with(at(&case, rpm, fx), |o| *o = o.with_hypothesis(hypothesis));
             let coarse = solve(&case, &p);
-            let fine = with(p, |o| o.tribology.quadrature = Quadrature::split(24, 20))
-                .solve_from(&case.solver, &coarse);
+            let finer = match hypothesis {
+                KinematicHypothesis::PowerMinimisation => Quadrature::split(48, 40),
+                _ => Quadrature::split(24, 20),
+            };
+            assert_eq!(
+                p.options().tribology.quadrature.transverse * 2,
+                finer.transverse
+            );
+            let fine =
+                with(p, |o| o.tribology.quadrature = finer).solve_from(&case.solver, &coarse);
             assert!(fine.status.converged(), "{:?}", fine.status);
-            let known_gap = hypothesis == KinematicHypothesis::PowerMinimisation && fx == 3_500.0;
-            let (power, beta) = if known_gap { (6e-3, 0.15) } else { (2e-3, 0.1) };
+            let (power, beta) = (2e-3, 0.1);
             let what = format!("{file} {rpm} rpm {fx} N {hypothesis:?}");
             let relative = |a: f64, b: f64| (a / b - 1.0).abs();
             assert!(

@@ -23,8 +23,9 @@ fn under_equilibrium(
     p: &raceway::quasi_dynamic::QuasiDynamicProblem,
     case: &Case,
 ) -> QuasiDynamicSolution {
-    let mut options = *p.options();
-    options.hypothesis = raceway::quasi_dynamic::KinematicHypothesis::Equilibrium;
+    let options = p
+        .options()
+        .with_hypothesis(raceway::quasi_dynamic::KinematicHypothesis::Equilibrium);
     let eq = p
         .clone()
         .with_options(options)
@@ -102,8 +103,9 @@ fn inner_land_guided_35_mm_bearing_converges_at_3_million_dmn() {
 /// at 0.65 ω_i against 0.44 for pure rolling (a high-loss branch; 0.49 against 0.48 at
 /// 72 000 rpm); outer land: converges at 28 000 and 50 000 rpm with the cage braked to 0.35 and
 /// 0.23 ω_i (the balls float while the land brakes the cage), and at 72 000 rpm, from the sliding
-/// state of the first geometry's torque jump, on a branch braked to 0.18 ω_i (cage slip −9 %,
-/// skidding 63 %; docs/model.md §8.4).
+/// state of the first geometry's torque jump, with the 12 × 10 rule on a branch braked to
+/// 0.18 ω_i (cage slip −9 %, skidding 63 %), with the default 24 × 20 not at all (the coupling
+/// alternates between 0.17 and 0.18 ω_i; docs/model.md §8.4).
 #[test]
 #[ignore = "known failure: branch selection of land-guided cages at 2 million d_m·n (docs/model.md §8)"]
 fn land_guided_35_mm_bearing_runs_near_rolling() {

@@ -92,9 +92,6 @@ pub fn quasi_dynamic_1234(loads: [f64; 5], hypothesis: KinematicHypothesis) -> Q
         19.05e-3,
     )
     .expect("cage");
-    let options = QuasiDynamicOptions {
-        hypothesis,
-        ..QuasiDynamicOptions::default()
-    };
-    QuasiDynamicProblem::new(qs, cage, options).expect("quasi-dynamic problem")
+    QuasiDynamicProblem::new(qs, cage, QuasiDynamicOptions::for_hypothesis(hypothesis))
+        .expect("quasi-dynamic problem")
 }

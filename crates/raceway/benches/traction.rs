@@ -1,4 +1,5 @@
-//! One contact's traction integral at the default quadrature (16 × 12 points, Houpert shear,
+//! One contact's traction integral at the default quadratures (split 12 × 10 per piece, and the
+//! power minimisation's split 24 × 20; Houpert shear,
 //! WLF–Yasutomi viscosity with the Mobil Jet II parameters of data/lubricants/mobil-jet-ii.toml,
 //! a groove contact of the 4PCBB-1234 with sliding and spin), and one viscosity evaluation.
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -36,6 +37,7 @@ fn bench(c: &mut Criterion) {
     };
     for (name, quadrature) in [
         ("traction/contact_split_12x10", Quadrature::DEFAULT),
+        ("traction/contact_split_24x20", Quadrature::split(24, 20)),
         ("traction/contact_split_10x8", Quadrature::split(10, 8)),
         ("traction/contact_tensor_10x8", Quadrature::tensor(10, 8)),
     ] {
@@ -52,14 +54,25 @@ fn bench(c: &mut Criterion) {
         });
     }
     let sensitivity = FilmSensitivity::default();
-    for (name, derivatives) in [
-        ("traction/contact_split_12x10_first", Derivatives::First),
+    let second = Derivatives::Second {
+        moment_axis: Vector3::new(-0.88, 0.47, 0.0),
+        force_axis: Vector3::z(),
+    };
+    for (name, derivatives, quadrature) in [
+        (
+            "traction/contact_split_12x10_first",
+            Derivatives::First,
+            Quadrature::DEFAULT,
+        ),
         (
             "traction/contact_split_12x10_second",
-            Derivatives::Second {
-                moment_axis: Vector3::new(-0.88, 0.47, 0.0),
-                force_axis: Vector3::z(),
-            },
+            second,
+            Quadrature::DEFAULT,
+        ),
+        (
+            "traction/contact_split_24x20_second",
+            second,
+            Quadrature::split(24, 20),
         ),
     ] {
         c.bench_function(name, |b| {
@@ -70,7 +83,7 @@ fn bench(c: &mut Criterion) {
                     &film,
                     Some(&sensitivity),
                     &oil,
-                    Quadrature::DEFAULT,
+                    quadrature,
                     derivatives,
                     None,
                 )

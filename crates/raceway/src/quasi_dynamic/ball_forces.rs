@@ -71,7 +71,9 @@ pub struct TribologyOptions {
     pub load_sharing: LoadSharing,
     /// Shear heating of the film (docs/model.md §7.2, optional).
     pub shear_heating: bool,
-    /// Quadrature of the traction integrals.
+    /// Quadrature of the traction integrals. Default [`Quadrature::DEFAULT`] (split 12 × 10);
+    /// [`super::QuasiDynamicOptions`] defaults to its hypothesis' converged rule
+    /// ([`super::KinematicHypothesis::converged_quadrature`]).
     pub quadrature: Quadrature,
     /// Ball–pocket friction coefficient μ_RC.
     pub pocket_friction: f64,

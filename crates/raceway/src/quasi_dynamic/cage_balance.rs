@@ -47,9 +47,7 @@ const MAX_EVALUATIONS: usize = 60;
 pub(super) enum GlobalCheck {
     /// None: the branch the search continues.
     None,
-    /// The local minima met so far (found by an earlier search).
-    Known,
-    /// Those and the starts of control by every loaded contact.
+    /// The local minima met so far and the starts of control by every loaded contact.
     Discover,
 }
 
@@ -329,7 +327,7 @@ impl QuasiDynamicProblem {
             pool_known_minima(&mut global, &solved, x.cage_speed);
             for g in &mut global {
                 g.global = true;
-                g.discover = global_check == GlobalCheck::Discover;
+                g.discover = true;
             }
             let checked = self.evaluate_cage(qs, &set, x.cage_speed, &global, false);
             let moved = x.motions.iter().zip(&checked.motions).any(|(a, b)| {

@@ -24,13 +24,8 @@ use crate::quasi_static::{
     ImposedBall, MAX_CONTACTS, QuasiStaticSolution, SolverOptions, TangentialLoading,
     friction_force,
 };
-use crate::traction::{Quadrature, QuadratureScheme};
+use crate::traction::QuadratureScheme;
 use nalgebra::Vector3;
-
-/// The rule of the first pass of a cold solve (`QuasiDynamicProblem::solve_with`): the
-/// split rule with 6 × 4 points per piece, about a quarter of the default's nodes, whose forces
-/// and powers are within ~1 % of the converged ones on the paper's bearings.
-pub const FIRST_PASS_QUADRATURE: Quadrature = Quadrature::split(6, 4);
 
 /// Coupled states one operating point may leave for one of lower power (docs/model.md §8.4).
 const MAX_STATE_SWITCHES: usize = 4;
@@ -39,48 +34,53 @@ const MAX_STATE_SWITCHES: usize = 4;
 const MAX_CONTINUATION_STEP: f64 = 1.25;
 
 impl QuasiDynamicProblem {
-    /// One operating point (docs/model.md §8.5). Without a neighbour to start from (and under
-    /// equilibrium, see [`Self::first_pass`]), the search (cage root, branch jumps, coupling) is
-    /// first run with the coarse [`FIRST_PASS_QUADRATURE`], and the problem's own rule then
-    /// continues from that state: every reported quantity comes from the second pass, converged
-    /// to the same tolerances as a single-pass solve (the first pass only supplies the start).
-    /// When either pass fails, the single-pass solve with the problem's rule is run.
+    /// One operating point (docs/model.md §8.5). The search for the steady state (cage root,
+    /// branch jumps, other minima, coupling) is first run with the hypothesis' coarser
+    /// [`KinematicHypothesis::search_quadrature`], and the problem's own rule then continues
+    /// from that state: every reported quantity comes from the second pass, converged to the
+    /// same tolerances as a single-pass solve (the first pass only supplies the start). Under
+    /// equilibrium only a cold solve has the first pass (a neighbour's state is continued
+    /// directly), and when a pass fails the single-pass solve with the problem's rule is run.
+    /// Under power minimisation a neighbour's state is searched from with the coarse rule too
+    /// (continued directly with split 24 × 20, the 4PCBB-1234 step from 1 500 to 1 700 rpm
+    /// cycles between ball branches; a paper sweep takes 30 s either way), and the failure of a
+    /// pass is the result (a single pass would repeat the search at about 3.5× the cost per
+    /// evaluation).
     pub(super) fn solve_with(
         &self,
         solver: &SolverOptions,
         previous: Option<&QuasiDynamicSolution>,
     ) -> QuasiDynamicSolution {
-        if previous.is_none()
+        let minimising = self.options.hypothesis == KinematicHypothesis::PowerMinimisation;
+        if (previous.is_none() || minimising)
             && let Some(first) = self.first_pass()
         {
-            // (Equilibrium has no other steady states to search: the checks are for power
-            // minimisation, which has no first pass.)
-            let start = first.solve_coupled(solver, None, GlobalCheck::Known);
-            if start.status.converged() {
-                let continued = self.solve_coupled(solver, Some(&start), GlobalCheck::Discover);
-                if continued.status.converged() {
-                    return continued;
-                }
+            let start = first.solve_coupled(solver, previous, GlobalCheck::Discover);
+            let continued = start
+                .status
+                .converged()
+                .then(|| self.solve_coupled(solver, Some(&start), GlobalCheck::Discover));
+            match continued {
+                Some(c) if c.status.converged() || minimising => return c,
+                None if minimising => return start,
+                _ => {}
             }
         }
         self.solve_coupled(solver, previous, GlobalCheck::Discover)
     }
 
-    /// The problem with the first-pass rule, when a first pass applies: the equilibrium
-    /// hypothesis and a split rule finer than the first pass's. Under power minimisation the
-    /// coarse rule's ball problems are rougher: on the hard cases (the combined-load
-    /// 4PCBB-1234, the pure thrust at 1 000 rpm) its pass fails and costs 2–3 s on top of the
-    /// single pass, more than it saves on the easy ones (docs/model.md §8.5).
+    /// The problem with the hypothesis' search rule, when a first pass applies: a split rule
+    /// finer than the search's (none under race control, which has no search).
     fn first_pass(&self) -> Option<Self> {
         let rule = self.options.tribology.quadrature;
+        let search = self.options.hypothesis.search_quadrature();
         let finer = rule.scheme == QuadratureScheme::Split
-            && rule.transverse * rule.rolling
-                > FIRST_PASS_QUADRATURE.transverse * FIRST_PASS_QUADRATURE.rolling;
-        if self.options.hypothesis != KinematicHypothesis::Equilibrium || !finer {
+            && rule.transverse * rule.rolling > search.transverse * search.rolling;
+        if self.options.hypothesis == KinematicHypothesis::RaceControl || !finer {
             return None;
         }
         let mut options = self.options;
-        options.tribology.quadrature = FIRST_PASS_QUADRATURE;
+        options.tribology.quadrature = search;
         Some(Self {
             options,
             ..self.clone()
@@ -664,8 +664,9 @@ pub(super) fn coupling_residual(
 
 #[cfg(test)]
 mod tests {
-    use super::cycle_note;
+    use super::{blend, cycle_note};
     use crate::Speeds;
+    use crate::quasi_static::{ImposedBall, MAX_CONTACTS, TangentialLoading};
 
     const SPEEDS: Speeds = Speeds {
         inner: 1000.0,
@@ -690,5 +691,45 @@ mod tests {
         );
         assert!(!drifting.contains("alternating"), "{drifting}");
         assert_eq!(cycle_note(&[450.0, 120.0, 449.0], SPEEDS), "");
+    }
+
+    fn loading(cage_speed: f64, coefficient: f64, force: f64) -> TangentialLoading {
+        let ball = ImposedBall {
+            cage_speed,
+            traction_coefficients: [[coefficient, -coefficient]; MAX_CONTACTS],
+            force: [force, 2.0 * force],
+        };
+        TangentialLoading {
+            cage_speed,
+            balls: vec![ball; 3],
+        }
+    }
+
+    /// The relaxation and the sliding-state mix (docs/model.md §8.4–8.5) take w × new +
+    /// (1 − w) × old of every coefficient, force and the cage speed, and give every ball the
+    /// mixed cage speed (values by hand: w = 0.25 of 100 and 200 rad/s is 175 rad/s, of 0.04
+    /// and 0.08 is 0.07, of 4 and 8 N is 7 N; w = 1 keeps the new, w = 0 the old exactly).
+    #[test]
+    fn blending_mixes_every_imposed_quantity() {
+        let old = loading(200.0, 0.08, 8.0);
+        let mut new = loading(100.0, 0.04, 4.0);
+        new.balls[1].cage_speed = 90.0; // a ball's own copy is overwritten by the mixed speed
+        blend(&mut new, &old, 0.25);
+        assert!((new.cage_speed - 175.0).abs() < 1e-12);
+        for ball in &new.balls {
+            assert!((ball.cage_speed - 175.0).abs() < 1e-12);
+            for c in ball.traction_coefficients {
+                assert!(
+                    (c[0] - 0.07).abs() < 1e-15 && (c[1] + 0.07).abs() < 1e-15,
+                    "{c:?}"
+                );
+            }
+            assert!((ball.force[0] - 7.0).abs() < 1e-12 && (ball.force[1] - 14.0).abs() < 1e-12);
+        }
+        for (w, expected) in [(1.0, loading(100.0, 0.04, 4.0)), (0.0, old.clone())] {
+            let mut mixed = loading(100.0, 0.04, 4.0);
+            blend(&mut mixed, &old, w);
+            assert_eq!(mixed, expected, "w = {w}");
+        }
     }
 }

@@ -38,7 +38,6 @@ mod solution;
 pub use ball_forces::{BallForceModel, BallForces, ContactForces, TribologyOptions};
 pub use hypothesis::{BallKinematics, BallStart, KinematicHypothesis, PocketRegime};
 
-pub use coupling::FIRST_PASS_QUADRATURE;
 pub use heat_coupling::{HeatBalanceState, heat_sources, network_input};
 pub use solution::{BallSolution, CageState, PowerLoss, QuasiDynamicSolution, SlidingState};
 
@@ -64,13 +63,36 @@ pub struct QuasiDynamicOptions {
 }
 
 impl Default for QuasiDynamicOptions {
+    /// Power minimisation (the paper's) with its converged rule.
     fn default() -> Self {
+        Self::for_hypothesis(KinematicHypothesis::PowerMinimisation)
+    }
+}
+
+impl QuasiDynamicOptions {
+    /// The defaults under `hypothesis`, with the contact rule that converges its states
+    /// ([`KinematicHypothesis::converged_quadrature`]).
+    pub fn for_hypothesis(hypothesis: KinematicHypothesis) -> Self {
         Self {
-            hypothesis: KinematicHypothesis::PowerMinimisation,
-            tribology: TribologyOptions::default(),
+            hypothesis,
+            tribology: TribologyOptions {
+                quadrature: hypothesis.converged_quadrature(),
+                ..TribologyOptions::default()
+            },
             coupling_tolerance: 1e-4,
             max_coupling_iterations: 40,
         }
+    }
+
+    /// These options under `hypothesis`. A rule that is the current hypothesis' converged one
+    /// becomes the new hypothesis' (each converges its own states, docs/model.md §7.2); a rule
+    /// set otherwise stays.
+    pub fn with_hypothesis(mut self, hypothesis: KinematicHypothesis) -> Self {
+        if self.tribology.quadrature == self.hypothesis.converged_quadrature() {
+            self.tribology.quadrature = hypothesis.converged_quadrature();
+        }
+        self.hypothesis = hypothesis;
+        self
     }
 }
 
@@ -280,9 +302,9 @@ impl QuasiDynamicProblem {
         })
     }
 
-    /// Solves from the quasi-static start (under equilibrium, a first pass with the coarse
-    /// [`FIRST_PASS_QUADRATURE`] supplies the start of the problem's own rule; docs/model.md
-    /// §8.5).
+    /// Solves from the quasi-static start (a first pass with the hypothesis' coarser
+    /// [`KinematicHypothesis::search_quadrature`] supplies the start of the problem's own rule;
+    /// docs/model.md §8.5).
     pub fn solve(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
         match &self.heat_balance {
             Some(h) => self.solve_with_heat_balance(solver, None, h),

@@ -20,6 +20,7 @@ mod equilibrium;
 mod power_minimisation;
 
 use super::ball_forces::{BallForceModel, BallForces, PocketFunctions, Smooth};
+use crate::traction::Quadrature;
 use nalgebra::Vector3;
 
 /// How the ball kinematics are found.
@@ -33,6 +34,37 @@ pub enum KinematicHypothesis {
     Equilibrium,
     /// Jones's race control (no traction in the kinematics).
     RaceControl,
+}
+
+impl KinematicHypothesis {
+    /// The contact rule a state of this hypothesis is converged with by default
+    /// (docs/model.md §7.2). Equilibrium and race control are placed by the values of the
+    /// contact integrals (forces, moments), which the split 12 × 10 rule meets to 0.34 % in
+    /// force and 0.09 % in power on the hard contacts. A power-minimisation state is placed by
+    /// the stationarity of the power on eq. (3), i.e. by the integrals' gradients, which
+    /// converge more slowly (0.5–1.1 % off at 12 × 10): the 4PCBB-13 at 3 500 N and
+    /// 60 000 rpm moves by 0.50 % in power from 12 × 10 to 24 × 20, and by 0.08 % from 24 × 20
+    /// to 48 × 40; its default is split 24 × 20.
+    pub const fn converged_quadrature(self) -> Quadrature {
+        match self {
+            Self::PowerMinimisation => Quadrature::split(24, 20),
+            Self::Equilibrium | Self::RaceControl => Quadrature::DEFAULT,
+        }
+    }
+
+    /// The rule of the first pass of a solve (docs/model.md §8.5): the search for the
+    /// steady state (cage root, branch jumps, other minima, coupling) runs with it, and the
+    /// problem's own rule continues from that state. For equilibrium split 6 × 4 (forces and
+    /// powers within ~1 % of the converged ones on the paper's bearings); for power
+    /// minimisation split 12 × 10, whose states lie within 0.5 % in power of the converged
+    /// ones (a coarser rule's ball problems are too rough for the search: at 6 × 4 the pass
+    /// fails on the combined-load 4PCBB-1234 and on the pure thrust at 1 000 rpm).
+    pub const fn search_quadrature(self) -> Quadrature {
+        match self {
+            Self::PowerMinimisation => Quadrature::DEFAULT,
+            Self::Equilibrium | Self::RaceControl => Quadrature::split(6, 4),
+        }
+    }
 }
 
 impl std::fmt::Display for KinematicHypothesis {
