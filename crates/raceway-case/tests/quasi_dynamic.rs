@@ -596,8 +596,8 @@ fn a_point_solved_alone_ends_on_the_continued_state() {
 
 /// Issue 9: a state moves with the quadrature by no more than the contact criterion (0.2 % in
 /// power, 0.5 % in forces and torques). Points of both paper grids under both hypotheses, solved
-/// with the hypothesis' default rule and continued from that state with a rule 2× finer in each
-/// direction (split 48 × 40 after power minimisation's 24 × 20, 24 × 20 after equilibrium's
+/// with the hypothesis' default rule and continued from that state (single pass, without a
+/// search) with a rule 2× finer in each direction (split 48 × 40 after power minimisation's 24 × 20, 24 × 20 after equilibrium's
 /// 12 × 10; on the hard contacts 24 × 20 is within 4·10⁻⁶ of 72 × 60 in power, measured): cage
 /// speed within 10⁻³, total power within 0.2 %, friction torque within 0.5 %, ball 0's β within
 /// 0.1°. (This is how a state moves with the rule, not which state a cold solve picks where
@@ -634,8 +634,8 @@ fn reported_quantities_do_not_depend_on_the_rule() {
                 p.options().tribology.quadrature.transverse * 2,
                 finer.transverse
             );
-            let fine =
-                with(p, |o| o.tribology.quadrature = finer).solve_from(&case.solver, &coarse);
+            let fine = with(p, |o| o.tribology.quadrature = finer)
+                .continue_single_pass(&case.solver, &coarse);
             assert!(fine.status.converged(), "{:?}", fine.status);
             let (power, beta) = (2e-3, 0.1);
             let what = format!("{file} {rpm} rpm {fx} N {hypothesis:?}");

@@ -329,6 +329,19 @@ impl QuasiDynamicProblem {
             None => self.solve_with(solver, Some(previous)),
         }
     }
+
+    /// Continues `previous` with the problem's own rule only, without the search pass that
+    /// [`Self::solve_from`] runs under power minimisation (docs/model.md §8.5): how a state
+    /// moves with the rule or the operating point, not which state a search from it finds.
+    /// Isothermal, like [`Self::solve_single_pass`].
+    pub fn continue_single_pass(
+        &self,
+        solver: &SolverOptions,
+        previous: &QuasiDynamicSolution,
+    ) -> QuasiDynamicSolution {
+        self.solve_coupled(solver, Some(previous), cage_balance::GlobalCheck::Discover)
+    }
+
     /// The tribology of every ball of a quasi-static state: the forces on each ball as
     /// functions of its angular velocity and the cage speed, with their derivatives.
     pub fn ball_models<'a>(&'a self, qs: &QuasiStaticSolution) -> Vec<BallForceModel<'a>> {
