@@ -215,14 +215,17 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
 /// leaves this state, docs/model.md §8.4). Checked from the reported quantities:
 /// - the two states' cage torques have opposite signs, with T > 0 (driving) on the slower
 ///   state, so that the cage is pushed back to the jump from either side;
-/// - the share θ of the other state recomputed as T/(T − T_other) equals the reported one
-///   to 10⁻¹², lies in (0, 0.5], and the reported time-mean cage residual is ≤ 10⁻⁶ of its scale;
+/// - the reported time-mean cage torque is (1 − θ)T + θT_other with the reported share θ, θ
+///   equals T/(T − T_other) up to that residual, lies in (0, 0.5], and the residual is ≤ 10⁻⁶
+///   of its scale;
 /// - the other state was solved within 2·10⁻⁶ ω_i of the reported cage speed (the jump is
 ///   isolated; measured 0.0074 rad/s = 9.8·10⁻⁷ ω_i);
 /// - the energy balance closes to 10⁻⁵: `energy_balance_error` is there the largest of each
 ///   state's own identity, drive − losses − unbalanced = ω_c T with its cage torque T, and the
-///   balance of the time means (measured 1.0·10⁻⁷); the cage term is not small, ω_c T is
-///   −0.029 and +1.124 N m at 2 929 rad/s against 2 063 W of mean losses (4 % and 160 %),
+///   balance of the time means (measured 1.0·10⁻⁷ with 12 × 10); the cage term is not small, ω_c T is
+///   −0.032 and +0.917 N m at 3 272 rad/s against 1 369 W of mean losses (8 % and 219 %;
+///   measured 2026-12-25 with the default split 24 × 20: with 12 × 10 the jump was at
+///   2 929 rad/s, −0.029 and +1.124 N m, 2 063 W),
 ///   asserted above 10⁻² for the other state's, so a wrong sign or weight fails;
 /// - the reported loss is the θ-mean of the two states' losses to 10⁻¹², and the report
 ///   carries the sliding-state note.
@@ -251,7 +254,21 @@ fn a_cage_chattering_across_a_torque_jump_is_a_time_mean_state() {
         s.cage_speed, sliding.other_cage_speed
     );
     let share = t / (t - t_other);
-    assert!((share - sliding.other_share).abs() < 1e-12, "{share}");
+    // The reported time-mean torque is (1 − θ)T + θT_other with the reported θ (the same
+    // formula on the same numbers: round-off), and θ is the share that balances the two
+    // torques up to that residual (≤ 10⁻⁶ of the scale, below): measured 2026-12-25 with the
+    // default 24 × 20 rule, residual −2.2·10⁻¹⁰ N m, θ = 0.0339421291 both ways to 2.3·10⁻¹⁰.
+    let theta = sliding.other_share;
+    let mean = (1.0 - theta) * t + theta * t_other;
+    let residual = s.cage.torque_residual;
+    assert!(
+        (mean - residual).abs() <= 1e-12 * (t.abs() + t_other.abs()),
+        "{mean} against {residual}"
+    );
+    assert!(
+        (share - theta).abs() <= residual.abs() / (t - t_other).abs() + 1e-12,
+        "{share} against {theta}"
+    );
     assert!(share > 0.0 && share <= 0.5, "{share}");
     assert!(s.cage.torque_residual_relative <= 1e-6, "{:?}", s.cage);
     // The search recognises a jump once its bracket is within 10⁻⁶ of the range (0, ω_i).
@@ -259,7 +276,7 @@ fn a_cage_chattering_across_a_torque_jump_is_a_time_mean_state() {
     assert!(s.energy_balance_error <= 1e-5, "{}", s.energy_balance_error);
     let losses = s.power.total();
     assert!(s.cage_speed * t_other.abs() > 1e-2 * losses);
-    let mean = (1.0 - share) * sliding.power_w + share * sliding.other_power_w;
+    let mean = (1.0 - theta) * sliding.power_w + theta * sliding.other_power_w;
     assert!(
         (losses - mean).abs() <= 1e-12 * losses,
         "{losses} vs {mean}"
@@ -282,7 +299,8 @@ fn a_cage_chattering_across_a_torque_jump_is_a_time_mean_state() {
 /// state of the previous test, with the 35 × 58 × 12 mm ring section and adiabatic seats of the
 /// validation's heat balance added (`[thermal]`), the heat sources of the network sum to the
 /// reported (time-mean) loss to 10⁻¹², while the reported balls' own contacts, pocket and drag
-/// with the land would miss it by their difference from the mean (2 071 against 2 063 W,
+/// with the land would miss it by their difference from the mean (2 071 against 2 063 W with
+/// the 12 × 10 rule,
 /// asserted above 10⁻³): the sources take both states, weighted by their shares of time.
 #[test]
 fn a_sliding_cage_heats_the_bearing_with_the_mean_of_its_states() {
