@@ -55,18 +55,18 @@ impl QuasiDynamicProblem {
         if (previous.is_none() || minimising)
             && let Some(first) = self.first_pass()
         {
-            let start = first.solve_coupled(solver, previous, GlobalCheck::Discover);
+            let start = first.solve_coupled(solver, previous);
             let continued = start
                 .status
                 .converged()
-                .then(|| self.solve_coupled(solver, Some(&start), GlobalCheck::Discover));
+                .then(|| self.solve_coupled(solver, Some(&start)));
             match continued {
                 Some(c) if c.status.converged() || minimising => return c,
                 None if minimising => return start,
                 _ => {}
             }
         }
-        self.solve_coupled(solver, previous, GlobalCheck::Discover)
+        self.solve_coupled(solver, previous)
     }
 
     /// The problem with the hypothesis' search rule, when a first pass applies: a split rule
@@ -141,12 +141,13 @@ impl QuasiDynamicProblem {
     }
 
     /// The coupled iteration from the quasi-static start or from `previous`, the other steady
-    /// states checked on the first geometry as `check` says.
+    /// states searched on the first geometry (from the starts of control by every loaded
+    /// contact and the minima met so far) and, under power minimisation, on every geometry the
+    /// loading converges on.
     pub(super) fn solve_coupled(
         &self,
         solver: &SolverOptions,
         previous: Option<&QuasiDynamicSolution>,
-        check: GlobalCheck,
     ) -> QuasiDynamicSolution {
         let qs = &self.quasi_static;
         let race_control = match previous {
@@ -204,7 +205,7 @@ impl QuasiDynamicProblem {
             None => cold_starts(&race_control)
                 .into_iter()
                 .map(|s| BallStart {
-                    discover: check == GlobalCheck::Discover,
+                    discover: true,
                     ..s
                 })
                 .collect(),
@@ -269,7 +270,7 @@ impl QuasiDynamicProblem {
             // minimisation) on every geometry the loading converges on, below.
             let saved = starts.clone();
             let first = if iteration == 0 {
-                check
+                GlobalCheck::Discover
             } else {
                 GlobalCheck::None
             };
