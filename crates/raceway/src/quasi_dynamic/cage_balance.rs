@@ -49,6 +49,8 @@ pub(super) enum GlobalCheck {
     None,
     /// The local minima met so far and the starts of control by every loaded contact.
     Discover,
+    /// The local minima met so far (every ball's own and its known other minima).
+    Known,
 }
 
 /// The balls of one quasi-static state and which of them share a kinematic solve.
@@ -327,7 +329,7 @@ impl QuasiDynamicProblem {
             pool_known_minima(&mut global, &solved, x.cage_speed);
             for g in &mut global {
                 g.global = true;
-                g.discover = true;
+                g.discover = global_check == GlobalCheck::Discover;
             }
             let checked = self.evaluate_cage(qs, &set, x.cage_speed, &global, false);
             let moved = x.motions.iter().zip(&checked.motions).any(|(a, b)| {

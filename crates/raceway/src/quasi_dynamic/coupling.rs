@@ -33,6 +33,33 @@ const MAX_STATE_SWITCHES: usize = 4;
 /// The largest ratio of pure-rolling cage speeds over which a neighbour's state is continued.
 const MAX_CONTINUATION_STEP: f64 = 1.25;
 
+/// The state a coupled solve starts from.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Continuation<'a> {
+    /// The quasi-static (race-control) start; the other steady states are searched on the
+    /// first geometry.
+    Cold,
+    /// A neighbouring operating point's state (a sweep), continued; the other steady states
+    /// are searched on the first geometry.
+    Neighbour(&'a QuasiDynamicSolution),
+    /// This point's own state from the first pass with the search rule, on whose final
+    /// geometry the search from control by every loaded contact was made: continued with the
+    /// problem's rule; under power minimisation, once the loading has converged (also on the
+    /// first geometry), every ball is solved again from the minima the search found (its
+    /// own and its known others, [`GlobalCheck::Known`]) and the coupling goes on from a
+    /// state of lower power. Searched afresh instead (on the first and the final geometry),
+    /// the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same state and takes
+    /// 16.1 s instead of 12.2 s; the pure thrust 0.72 s instead of 0.43 s
+    /// (docs/model.md §8.5).
+    Searched(&'a QuasiDynamicSolution),
+}
+
+impl<'a> From<Option<&'a QuasiDynamicSolution>> for Continuation<'a> {
+    fn from(previous: Option<&'a QuasiDynamicSolution>) -> Self {
+        previous.map_or(Self::Cold, Self::Neighbour)
+    }
+}
+
 impl QuasiDynamicProblem {
     /// One operating point (docs/model.md §8.5). The search for the steady state (cage root,
     /// branch jumps, other minima, coupling) is first run with the hypothesis' coarser
@@ -55,18 +82,18 @@ impl QuasiDynamicProblem {
         if (previous.is_none() || minimising)
             && let Some(first) = self.first_pass()
         {
-            let start = first.solve_coupled(solver, previous);
+            let start = first.solve_coupled(solver, Continuation::from(previous));
             let continued = start
                 .status
                 .converged()
-                .then(|| self.solve_coupled(solver, Some(&start)));
+                .then(|| self.solve_coupled(solver, Continuation::Searched(&start)));
             match continued {
                 Some(c) if c.status.converged() || minimising => return c,
                 None if minimising => return start,
                 _ => {}
             }
         }
-        self.solve_coupled(solver, previous)
+        self.solve_coupled(solver, Continuation::from(previous))
     }
 
     /// The problem with the hypothesis' search rule, when a first pass applies: a split rule
@@ -140,15 +167,21 @@ impl QuasiDynamicProblem {
         }
     }
 
-    /// The coupled iteration from the quasi-static start or from `previous`, the other steady
-    /// states searched on the first geometry (from the starts of control by every loaded
-    /// contact and the minima met so far) and, under power minimisation, on every geometry the
-    /// loading converges on.
+    /// The coupled iteration from the quasi-static start or from a previous state (`from`),
+    /// the other steady states searched on the first geometry (from the starts of control by
+    /// every loaded contact and the minima met so far) and, under power minimisation, on every
+    /// geometry the loading converges on; from a [`Continuation::Searched`] state on the
+    /// converged geometries only, among the minima met.
     pub(super) fn solve_coupled(
         &self,
         solver: &SolverOptions,
-        previous: Option<&QuasiDynamicSolution>,
+        from: Continuation,
     ) -> QuasiDynamicSolution {
+        let (previous, searched) = match from {
+            Continuation::Cold => (None, false),
+            Continuation::Neighbour(p) => (Some(p), false),
+            Continuation::Searched(p) => (Some(p), true),
+        };
         let qs = &self.quasi_static;
         let race_control = match previous {
             Some(p) => qs.solve_from(solver, &p.race_control),
@@ -269,7 +302,7 @@ impl QuasiDynamicProblem {
             // The other steady states are looked for on the first geometry, and (power
             // minimisation) on every geometry the loading converges on, below.
             let saved = starts.clone();
-            let first = if iteration == 0 {
+            let first = if iteration == 0 && !searched {
                 GlobalCheck::Discover
             } else {
                 GlobalCheck::None
@@ -280,7 +313,7 @@ impl QuasiDynamicProblem {
                     // A continued branch that lost its cage balance on the new geometry: the
                     // search for the other steady states, from the last ones.
                     starts = saved;
-                    match (iteration > 0).then(|| {
+                    match (iteration > 0 || searched).then(|| {
                         self.solve_cage(&current, cage_speed, &mut starts, GlobalCheck::Discover)
                     }) {
                         Some(Ok(e)) => e,
@@ -309,7 +342,7 @@ impl QuasiDynamicProblem {
             };
             let (mut loading, mut residual) = measure(&evaluation);
             if residual <= tolerance
-                && iteration > 0
+                && (iteration > 0 || searched)
                 && self.options.hypothesis == KinematicHypothesis::PowerMinimisation
             {
                 // The coupled state continues the branches chosen on the first geometry: on
@@ -322,12 +355,13 @@ impl QuasiDynamicProblem {
                 // minimum of lower power (the hypothesis' global minimum on the geometry it
                 // produces). A sweep point continues its neighbour's state.
                 let mut other_starts = starts.clone();
-                if let Ok(other) = self.solve_cage(
-                    &current,
-                    evaluation.cage_speed,
-                    &mut other_starts,
-                    GlobalCheck::Discover,
-                ) && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
+                let check = if searched {
+                    GlobalCheck::Known
+                } else {
+                    GlobalCheck::Discover
+                };
+                if let Ok(other) =
+                    self.solve_cage(&current, evaluation.cage_speed, &mut other_starts, check) && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
                     && !self.same_jump(&other, &evaluation)
                 {
                     // A state left before (the coupling from the lower one drifted back to it)

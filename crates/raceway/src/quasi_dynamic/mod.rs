@@ -315,7 +315,7 @@ impl QuasiDynamicProblem {
     /// Solves from the quasi-static start with the problem's own rule only, without the first
     /// pass of [`Self::solve`] (the reference that pass is checked against).
     pub fn solve_single_pass(&self, solver: &SolverOptions) -> QuasiDynamicSolution {
-        self.solve_coupled(solver, None)
+        self.solve_coupled(solver, coupling::Continuation::Cold)
     }
 
     /// Solves starting from a previous operating point (a sweep's neighbour).
@@ -339,7 +339,7 @@ impl QuasiDynamicProblem {
         solver: &SolverOptions,
         previous: &QuasiDynamicSolution,
     ) -> QuasiDynamicSolution {
-        self.solve_coupled(solver, Some(previous))
+        self.solve_coupled(solver, coupling::Continuation::Neighbour(previous))
     }
 
     /// The tribology of every ball of a quasi-static state: the forces on each ball as
