@@ -361,7 +361,8 @@ impl QuasiDynamicProblem {
                     GlobalCheck::Discover
                 };
                 if let Ok(other) =
-                    self.solve_cage(&current, evaluation.cage_speed, &mut other_starts, check) && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
+                    self.solve_cage(&current, evaluation.cage_speed, &mut other_starts, check)
+                    && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
                     && !self.same_jump(&other, &evaluation)
                 {
                     // A state left before (the coupling from the lower one drifted back to it)
