@@ -338,6 +338,11 @@ impl QuasiDynamicProblem {
                     && (b.pocket != a.pocket || (b.omega - a.omega).norm() > 0.02 * a.omega.norm())
             });
             if !moved {
+                // The state stays; the other minima the search met are carried with it (a
+                // continuation, e.g. the second pass of §8.5, revisits them).
+                for (m, c) in x.motions.iter_mut().zip(&checked.motions) {
+                    m.remember(c);
+                }
                 break;
             }
             let mut other: Vec<BallStart> = checked
@@ -719,7 +724,17 @@ fn pool_known_minima(starts: &mut [BallStart], solved: &[CageEvaluation], w: f64
             .total_cmp(&(b.cage_speed - w).abs())
     });
     for (j, start) in starts.iter_mut().enumerate() {
+        // The start's own state and the minima it carries (all that is known at a root
+        // without a search of its own, e.g. a sliding state's), then the searched ones.
         let mut states: Vec<KnownMinimum> = vec![(start.omega, start.pocket)];
+        for state in start.known.iter().flatten().copied() {
+            let same = |s: &KnownMinimum| {
+                s.1 == state.1 && (s.0 - state.0).norm() <= 0.02 * state.0.norm()
+            };
+            if !states.iter().any(same) && states.len() <= KNOWN_MINIMA {
+                states.push(state);
+            }
+        }
         for e in &order {
             let m = &e.motions[j];
             for state in

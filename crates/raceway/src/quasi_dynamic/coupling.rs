@@ -45,12 +45,12 @@ pub(super) enum Continuation<'a> {
     /// This point's own state from the first pass with the search rule, on whose final
     /// geometry the search from control by every loaded contact was made: continued with the
     /// problem's rule; under power minimisation, once the loading has converged (also on the
-    /// first geometry), every ball is solved again from the minima the search found (its
-    /// own and its known others, [`GlobalCheck::Known`]) and the coupling goes on from a
-    /// state of lower power. Searched afresh instead (on the first and the final geometry),
-    /// the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same state and takes
-    /// 16.1 s instead of 12.2 s; the pure thrust 0.72 s instead of 0.43 s
-    /// (docs/model.md §8.5).
+    /// first geometry), every ball is solved again from its own state and the other minima
+    /// it carries from the first pass's searches ([`GlobalCheck::Known`]), and the coupling
+    /// goes on from a state of lower power. Searched afresh instead (on the first and the
+    /// final geometry), the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same
+    /// state and takes 16.6 s instead of 10.7 s, the pure thrust 0.74 s instead of 0.42 s
+    /// (criterion medians, docs/model.md §8.5).
     Searched(&'a QuasiDynamicSolution),
 }
 
@@ -310,10 +310,19 @@ impl QuasiDynamicProblem {
             let mut evaluation = match self.solve_cage(&current, cage_speed, &mut starts, first) {
                 Ok(e) => e,
                 Err(message) => {
-                    // A continued branch that lost its cage balance on the new geometry: the
-                    // search for the other steady states, from the last ones.
+                    // A continued branch that lost its cage balance on the new geometry (power
+                    // minimisation): the search for the other steady states, every ball solved
+                    // from its last state, its known minima and control by every loaded
+                    // contact at each cage speed tried. (Retried with the same warm starts, as
+                    // until 2026-12-25, the deterministic search failed again the same way.)
                     starts = saved;
-                    match (iteration > 0 || searched).then(|| {
+                    for s in &mut starts {
+                        s.global = true;
+                        s.discover = true;
+                    }
+                    let retry = (iteration > 0 || searched)
+                        && self.options.hypothesis == KinematicHypothesis::PowerMinimisation;
+                    match retry.then(|| {
                         self.solve_cage(&current, cage_speed, &mut starts, GlobalCheck::Discover)
                     }) {
                         Some(Ok(e)) => e,
@@ -360,11 +369,22 @@ impl QuasiDynamicProblem {
                 } else {
                     GlobalCheck::Discover
                 };
-                if let Ok(other) =
-                    self.solve_cage(&current, evaluation.cage_speed, &mut other_starts, check)
-                    && self.bearing_power(&other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
-                    && !self.same_jump(&other, &evaluation)
+                let checked =
+                    self.solve_cage(&current, evaluation.cage_speed, &mut other_starts, check);
+                let lower = |other: &CageEvaluation| {
+                    self.bearing_power(other) < self.bearing_power(&evaluation) * (1.0 - 1e-9)
+                        && !self.same_jump(other, &evaluation)
+                };
+                let switch = matches!(&checked, Ok(other) if lower(other));
+                if let Ok(other) = &checked
+                    && !switch
                 {
+                    // No state of lower power: the minima the search met are carried with the
+                    // state (the second pass, or the next point of a sweep, revisits them).
+                    for (m, o) in evaluation.motions.iter_mut().zip(&other.motions) {
+                        m.remember(o);
+                    }
+                } else if let Ok(other) = checked {
                     // A state left before (the coupling from the lower one drifted back to it)
                     // is named once; every switch counts against the budget.
                     let here = self.bearing_power(&evaluation);

@@ -219,6 +219,37 @@ pub struct BallKinematics {
     pub known: [Option<KnownMinimum>; KNOWN_MINIMA],
 }
 
+impl BallKinematics {
+    /// Adds the state of `other` (the same ball solved elsewhere, e.g. by a search that found
+    /// no state of lower power) and the minima it knows to the minima this state knows:
+    /// distinct from this state and from each other (pocket regime, ω within 2 %), at most
+    /// [`KNOWN_MINIMA`], the ones already known first.
+    pub(crate) fn remember(&mut self, other: &Self) {
+        if !other.converged {
+            return;
+        }
+        let distinct = |a: &KnownMinimum, b: &KnownMinimum| {
+            a.1 != b.1 || (a.0 - b.0).norm() > 0.02 * b.0.norm()
+        };
+        let own = (self.omega, self.pocket);
+        let mut states: Vec<KnownMinimum> = self.known.iter().flatten().copied().collect();
+        for state in std::iter::once((other.omega, other.pocket))
+            .chain(other.known.iter().flatten().copied())
+        {
+            if distinct(&state, &own)
+                && states.iter().all(|s| distinct(&state, s))
+                && states.len() < KNOWN_MINIMA
+            {
+                states.push(state);
+            }
+        }
+        self.known = [None; KNOWN_MINIMA];
+        for (slot, state) in self.known.iter_mut().zip(states) {
+            *slot = Some(state);
+        }
+    }
+}
+
 /// Relative tolerance of the ball solves (moments relative to Σ Q_k D/2, forces to Σ Q_k).
 pub(crate) const TOLERANCE: f64 = 1e-10;
 /// A solve is reported converged when its residual is below this (the tolerance met or the
@@ -255,5 +286,67 @@ fn given(ball: &BallForceModel, cage_speed: f64, omega: Vector3<f64>) -> BallKin
         residual: 0.0,
         converged: true,
         known: [None; KNOWN_MINIMA],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn solved(omega: [f64; 3], pocket: PocketRegime) -> BallKinematics {
+        BallKinematics {
+            omega: Vector3::from(omega),
+            pocket,
+            forces: BallForces::default(),
+            sensitivity: Vector3::zeros(),
+            regime_change: f64::INFINITY,
+            cage: CageLoad::default(),
+            iterations: 0,
+            residual: 0.0,
+            converged: true,
+            known: [None; KNOWN_MINIMA],
+        }
+    }
+
+    /// The minima a state carries: its own state never, each distinct one once (pocket regime,
+    /// ω within 2 %), those known first, at most KNOWN_MINIMA; an unconverged solve adds none.
+    #[test]
+    fn remembered_minima_are_distinct_and_bounded() {
+        let front = PocketRegime::Wall(1.0);
+        let mut state = solved([100.0, 0.0, 0.0], front);
+        // The same state found again (1 % away): nothing to remember.
+        state.remember(&solved([101.0, 0.0, 0.0], front));
+        assert_eq!(state.known, [None; KNOWN_MINIMA]);
+        // The same rotation in another pocket regime is another minimum.
+        let floating = solved([100.0, 0.0, 0.0], PocketRegime::Floating);
+        state.remember(&floating);
+        assert_eq!(
+            state.known[0],
+            Some((floating.omega, PocketRegime::Floating))
+        );
+        assert_eq!(state.known[1], None);
+        // A search that found the floating state again (within 2 %) and knows two others,
+        // one of them this state: one new minimum.
+        let mut other = solved([100.0, 1.0, 0.0], PocketRegime::Floating);
+        other.known[0] = Some((Vector3::new(60.0, 40.0, 0.0), front));
+        other.known[1] = Some((state.omega, front));
+        state.remember(&other);
+        assert_eq!(state.known[1], Some((Vector3::new(60.0, 40.0, 0.0), front)));
+        assert_eq!(state.known[2], None);
+        // An unconverged solve is no minimum.
+        let mut failed = solved([0.0, 100.0, 0.0], front);
+        failed.converged = false;
+        state.remember(&failed);
+        assert_eq!(state.known[2], None);
+        // Capacity: the known ones stay, the excess is dropped.
+        for k in 0..5 {
+            state.remember(&solved([0.0, 100.0 + 10.0 * f64::from(k), 50.0], front));
+        }
+        assert!(state.known.iter().all(Option::is_some));
+        assert_eq!(
+            state.known[0],
+            Some((floating.omega, PocketRegime::Floating))
+        );
+        assert_eq!(state.known[2].map(|k| k.0.y), Some(100.0));
     }
 }
