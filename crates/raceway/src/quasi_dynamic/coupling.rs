@@ -49,7 +49,7 @@ pub(super) enum Continuation<'a> {
     /// it carries from the first pass's searches ([`GlobalCheck::Known`]), and the coupling
     /// goes on from a state of lower power. Searched afresh instead (on the first and the
     /// final geometry), the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same
-    /// state and takes 16.6 s instead of 10.7 s, the pure thrust 0.74 s instead of 0.42 s
+    /// state and takes 16.6 s instead of 11.1 s, the pure thrust 0.74 s instead of 0.43 s
     /// (criterion medians, docs/model.md §8.5).
     Searched(&'a QuasiDynamicSolution),
 }
