@@ -298,6 +298,8 @@ impl QuasiDynamicProblem {
         let tolerance = self.options.coupling_tolerance;
         // The cage speed of every geometry, for the message of a coupling that does not settle.
         let mut history: Vec<f64> = Vec::new();
+        // Why the last search for states of lower power on a converged geometry failed.
+        let mut unsearched: Option<String> = None;
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for on the first geometry, and (power
             // minimisation) on every geometry the loading converges on, below.
@@ -376,6 +378,7 @@ impl QuasiDynamicProblem {
                         && !self.same_jump(other, &evaluation)
                 };
                 let switch = matches!(&checked, Ok(other) if lower(other));
+                unsearched = checked.as_ref().err().cloned();
                 if let Ok(other) = &checked
                     && !switch
                 {
@@ -413,6 +416,12 @@ impl QuasiDynamicProblem {
             }
             if residual <= tolerance {
                 let status = Outcome::converged_after(iteration, residual, tolerance);
+                if let Some(reason) = &unsearched {
+                    // Every balance holds; only the comparison with the other states is missing.
+                    current.diagnostics.push(format!(
+                        "power minimisation: the search for a state of lower power on the final geometry failed ({reason}); the state reported satisfies every balance but is not checked against the other minima (docs/model.md §8.5)"
+                    ));
+                }
                 if !switches.is_empty() {
                     let left: Vec<String> = switches.iter().map(|p| format!("{p:.1} W")).collect();
                     current.diagnostics.push(format!(
