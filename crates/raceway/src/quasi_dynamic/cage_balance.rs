@@ -21,7 +21,7 @@
 //! the result is the Filippov sliding state of `sliding_state`, the two states with the share
 //! of time that makes the mean torque vanish.
 
-use super::hypothesis::{KNOWN_MINIMA, KnownMinimum, PocketRegime};
+use super::hypothesis::{KNOWN_MINIMA, KnownMinimum, PocketRegime, same_minimum};
 use super::{BallForceModel, BallKinematics, BallStart, KinematicHypothesis, QuasiDynamicProblem};
 use crate::cage::{CageGuidance, JournalState};
 use crate::quasi_static::QuasiStaticSolution;
@@ -727,25 +727,13 @@ fn pool_known_minima(starts: &mut [BallStart], solved: &[CageEvaluation], w: f64
         // The start's own state and the minima it carries (all that is known at a root
         // without a search of its own, e.g. a sliding state's), then the searched ones.
         let mut states: Vec<KnownMinimum> = vec![(start.omega, start.pocket)];
-        for state in start.known.iter().flatten().copied() {
-            let same = |s: &KnownMinimum| {
-                s.1 == state.1 && (s.0 - state.0).norm() <= 0.02 * state.0.norm()
-            };
-            if !states.iter().any(same) && states.len() <= KNOWN_MINIMA {
-                states.push(state);
-            }
-        }
-        for e in &order {
+        let searched = order.iter().flat_map(|e| {
             let m = &e.motions[j];
-            for state in
-                std::iter::once((m.omega, m.pocket)).chain(m.known.iter().flatten().copied())
-            {
-                let same = |s: &KnownMinimum| {
-                    s.1 == state.1 && (s.0 - state.0).norm() <= 0.02 * state.0.norm()
-                };
-                if !states.iter().any(same) && states.len() <= KNOWN_MINIMA {
-                    states.push(state);
-                }
+            std::iter::once((m.omega, m.pocket)).chain(m.known.iter().flatten().copied())
+        });
+        for state in start.known.iter().flatten().copied().chain(searched) {
+            if !states.iter().any(|s| same_minimum(s, &state)) && states.len() <= KNOWN_MINIMA {
+                states.push(state);
             }
         }
         start.known = [None; KNOWN_MINIMA];

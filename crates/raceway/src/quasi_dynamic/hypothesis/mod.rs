@@ -104,6 +104,12 @@ impl PocketRegime {
 /// A local minimum of the ball's power found before: (ω_b, its pocket regime).
 pub type KnownMinimum = (Vector3<f64>, PocketRegime);
 
+/// Whether `candidate` is the minimum `known` again: the same pocket regime and ω within 2 % of
+/// the candidate's.
+pub(crate) fn same_minimum(known: &KnownMinimum, candidate: &KnownMinimum) -> bool {
+    known.1 == candidate.1 && (known.0 - candidate.0).norm() <= 0.02 * candidate.0.norm()
+}
+
 /// How many other local minima a solve carries along.
 pub const KNOWN_MINIMA: usize = 3;
 
@@ -228,16 +234,13 @@ impl BallKinematics {
         if !other.converged {
             return;
         }
-        let distinct = |a: &KnownMinimum, b: &KnownMinimum| {
-            a.1 != b.1 || (a.0 - b.0).norm() > 0.02 * b.0.norm()
-        };
         let own = (self.omega, self.pocket);
         let mut states: Vec<KnownMinimum> = self.known.iter().flatten().copied().collect();
         for state in std::iter::once((other.omega, other.pocket))
             .chain(other.known.iter().flatten().copied())
         {
-            if distinct(&state, &own)
-                && states.iter().all(|s| distinct(&state, s))
+            if !same_minimum(&own, &state)
+                && !states.iter().any(|s| same_minimum(s, &state))
                 && states.len() < KNOWN_MINIMA
             {
                 states.push(state);
