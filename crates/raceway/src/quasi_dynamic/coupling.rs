@@ -317,14 +317,14 @@ impl QuasiDynamicProblem {
                     // from its last state, its known minima and control by every loaded
                     // contact at each cage speed tried. (Retried with the same warm starts, as
                     // until 2026-12-25, the deterministic search failed again the same way.)
-                    starts = saved;
-                    for s in &mut starts {
-                        s.global = true;
-                        s.discover = true;
-                    }
                     let retry = (iteration > 0 || searched)
                         && self.options.hypothesis == KinematicHypothesis::PowerMinimisation;
                     match retry.then(|| {
+                        starts = saved;
+                        for s in &mut starts {
+                            s.global = true;
+                            s.discover = true;
+                        }
                         self.solve_cage(&current, cage_speed, &mut starts, GlobalCheck::Discover)
                     }) {
                         Some(Ok(e)) => e,
