@@ -207,6 +207,31 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
     under_equilibrium(&p, &case);
 }
 
+/// A cage braked along floating balls (cases/regression/dgbb-random-outer-land-braked-cage.toml):
+/// the first geometry balances at 0.443 ω_i with five balls on their front walls; on the next
+/// every ball floats there, the outer land's drag alone brakes the cage, the search follows the
+/// floating balls down to 0.14 % of ω_i, and on the geometry that state gives no ball converges.
+/// The point fails (never a result), and the message names the class: the state the coupling
+/// came from was carried by floating balls (until 2026-12-25 it only named the ball that did not
+/// converge). Equilibrium converges with a small cage slip.
+#[test]
+fn a_cage_braked_along_floating_balls_fails_and_says_why() {
+    use raceway::Termination;
+    let case = case("dgbb-random-outer-land-braked-cage.toml", &[]);
+    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
+    let s = p.solve(&case.solver);
+    assert!(!s.status.converged());
+    assert_eq!(s.status.reason, Termination::CageNotConverged);
+    for words in [
+        "in the state of the previous geometry",
+        "every ball floats in its pocket",
+    ] {
+        assert!(s.status.message.contains(words), "{}", s.status.message);
+    }
+    let eq = under_equilibrium(&p, &case);
+    assert!(eq.cage_slip.abs() < 0.05, "cage slip {}", eq.cage_slip);
+}
+
 /// A cage chattering across a jump of its torque, the Filippov sliding state of docs/model.md
 /// §8.4, isolated on the first geometry: the 35-mm TP-2275 bearing with an outer-land cage at
 /// 72 000 rpm, whose cage torque on the race-control geometry jumps across zero near

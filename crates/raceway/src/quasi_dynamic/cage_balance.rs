@@ -597,11 +597,10 @@ impl QuasiDynamicProblem {
                 // Every ball floating: under power minimisation a floating ball follows any
                 // cage speed with no pocket force, so the land's drag alone acts on the cage
                 // and vanishes only at the guiding ring's speed (docs/model.md §8.4).
-                let floating = x.motions.iter().all(|m| m.pocket == PocketRegime::Floating);
-                let reason = if floating && x.land_torque != 0.0 {
-                    "; every ball floats in its pocket (no pocket force) and the land's drag alone acts on the cage, driving it to the guiding ring's speed: the hypothesis has no steady state here, the equilibrium hypothesis balances the cage through the balls' tangential force balance"
+                let reason = if only_land_drag(&x) {
+                    format!("; {FLOATING}")
                 } else {
-                    ""
+                    String::new()
                 };
                 return Err(CageFailure::Failed(format!(
                     "the cage torque balance has no root between the ring speeds {lo:.3} and {hi:.3} rad/s (torque {:.3e} N m at ω_c = {w:.4} rad/s){reason}",
@@ -640,6 +639,15 @@ impl QuasiDynamicProblem {
         }
         Ok((x, solved))
     }
+}
+
+/// Why power minimisation can leave the cage unbalanced (docs/model.md §8.4).
+pub(super) const FLOATING: &str = "every ball floats in its pocket (no pocket force) and the land's drag alone acts on the cage, driving it towards the guiding ring's speed: the hypothesis has no steady state there (a floating ball follows any cage speed), the equilibrium hypothesis balances the cage through the balls' tangential force balance";
+
+/// Whether every ball of `e` floats in its pocket (the state carried, of a sliding state the
+/// side with the larger share), so that the cage torque is the land's drag alone.
+pub(super) fn only_land_drag(e: &CageEvaluation) -> bool {
+    e.land_torque != 0.0 && e.motions.iter().all(|m| m.pocket == PocketRegime::Floating)
 }
 
 /// The Filippov sliding state of a jump of the cage torque across zero (Filippov 1988, §4 of

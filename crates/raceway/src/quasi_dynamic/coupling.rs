@@ -13,7 +13,7 @@
 //! quasi-static state is solved again with the new loading (relaxed if the residual grows) and
 //! the kinematics are continued from their last solution.
 
-use super::cage_balance::{CageEvaluation, GlobalCheck};
+use super::cage_balance::{CageEvaluation, FLOATING, GlobalCheck, only_land_drag};
 use super::solution;
 use super::{
     BallForceModel, BallStart, KinematicHypothesis, PocketRegime, QuasiDynamicProblem,
@@ -300,6 +300,8 @@ impl QuasiDynamicProblem {
         let mut history: Vec<f64> = Vec::new();
         // Why the last search for states of lower power on a converged geometry failed.
         let mut unsearched: Option<String> = None;
+        // The cage speed of the last geometry's state if every ball floated in it.
+        let mut floated: Option<f64> = None;
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for on the first geometry, and (power
             // minimisation) on every geometry the loading converges on, below.
@@ -329,6 +331,16 @@ impl QuasiDynamicProblem {
                     }) {
                         Some(Ok(e)) => e,
                         _ => {
+                            // The class behind the failure, when the state the coupling came
+                            // from was carried by floating balls (docs/model.md §8.4).
+                            let ring = qs.speeds().inner.abs().max(qs.speeds().outer.abs());
+                            let message = match floated {
+                                Some(w) if ring > 0.0 => format!(
+                                    "{message}; in the state of the previous geometry (ω_c = {w:.4} rad/s, {:.3} % of the ring speed) {FLOATING}",
+                                    100.0 * w / ring
+                                ),
+                                _ => message,
+                            };
                             return fail(
                                 current,
                                 Termination::CageNotConverged,
@@ -483,6 +495,7 @@ impl QuasiDynamicProblem {
             }
             cage_speed = evaluation.cage_speed;
             history.push(cage_speed);
+            floated = only_land_drag(&evaluation).then_some(cage_speed);
             current = next;
             imposed = Some(loading);
         }
