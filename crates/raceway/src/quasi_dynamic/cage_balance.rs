@@ -642,7 +642,7 @@ impl QuasiDynamicProblem {
 }
 
 /// Why power minimisation can leave the cage unbalanced (docs/model.md §8.4).
-pub(super) const FLOATING: &str = "every ball floats in its pocket (no pocket force) and the land's drag alone acts on the cage, driving it towards the guiding ring's speed: the hypothesis has no steady state there (a floating ball follows any cage speed), the equilibrium hypothesis balances the cage through the balls' tangential force balance";
+pub(super) const FLOATING: &str = "every ball floats in its pocket (no pocket force) and the land's drag alone acts on the cage, driving it to the guiding ring's speed: the hypothesis has no steady state here, the equilibrium hypothesis balances the cage through the balls' tangential force balance";
 
 /// Whether every ball of `e` floats in its pocket (the state carried, of a sliding state the
 /// side with the larger share), so that the cage torque is the land's drag alone.
