@@ -210,7 +210,8 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
 /// A cage braked along floating balls (cases/regression/dgbb-random-outer-land-braked-cage.toml):
 /// the first geometry balances at 0.443 ω_i with five balls on their front walls; on the next
 /// every ball floats there, the outer land's drag alone brakes the cage, the search follows the
-/// floating balls down to 0.14 % of ω_i, and on the geometry that state gives no ball converges.
+/// floating balls down to 0.14 % of ω_i, and on the geometry of that state one ball's power
+/// minimisation does not converge.
 /// The point fails (never a result), and the message names the class: the state the coupling
 /// came from was carried by floating balls (until 2026-12-25 it only named the ball that did not
 /// converge). Equilibrium converges with a small cage slip.
