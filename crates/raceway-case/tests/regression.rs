@@ -233,6 +233,36 @@ fn a_cage_braked_along_floating_balls_fails_and_says_why() {
     assert!(eq.cage_slip.abs() < 0.05, "cage slip {}", eq.cage_slip);
 }
 
+/// A light-load skidding cage (cases/regression/dgbb-random-outer-land-light-load.toml): on the
+/// fed-back geometry power minimisation balances the cage at no speed, its balls floating from
+/// about 0.5 to 270 rad/s and braking it on their back walls above. The search ends at the
+/// lowest cage speed on a state in which not every ball floats; the message still names the
+/// class, with the range of cage speeds where the search met it (until 2026-12-25 it gave only
+/// the torque at the end of the range). Equilibrium converges on a skidding cage.
+#[test]
+fn a_light_load_cage_without_a_balance_names_where_its_balls_float() {
+    use raceway::Termination;
+    let case = case("dgbb-random-outer-land-light-load.toml", &[]);
+    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
+    let s = p.solve(&case.solver);
+    assert!(!s.status.converged());
+    assert_eq!(s.status.reason, Termination::CageNotConverged);
+    for words in [
+        "the cage torque balance has no root",
+        "rad/s (cage speeds the search passed) every ball floats in its pocket",
+    ] {
+        assert!(s.status.message.contains(words), "{}", s.status.message);
+    }
+    // The balls' centrifugal force (≈ 470 N each) dwarfs the thrust share (≈ 24 N per ball):
+    // the cage lags their rolling by several per cent, not by half (18.8 % measured).
+    let eq = under_equilibrium(&p, &case);
+    assert!(
+        eq.cage_slip > 0.05 && eq.cage_slip < 0.5,
+        "cage slip {}",
+        eq.cage_slip
+    );
+}
+
 /// A cage chattering across a jump of its torque, the Filippov sliding state of docs/model.md
 /// §8.4, isolated on the first geometry: the 35-mm TP-2275 bearing with an outer-land cage at
 /// 72 000 rpm, whose cage torque on the race-control geometry jumps across zero near

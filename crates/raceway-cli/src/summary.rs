@@ -42,8 +42,16 @@ pub fn render(case: &Case, r: &Report) -> String {
         b.free_contact_angle_deg, b.inner_speed_rpm, b.outer_speed_rpm
     );
     let _ = writeln!(s, "  model: {}", b.model);
+    // A quasi-static state that converged under kinematics that did not: the line is the
+    // quasi-static solver's, the kinematics' failure follows below.
+    let kinematics_failed = r
+        .kinematics
+        .as_ref()
+        .is_some_and(|k| !k.converged && k.termination == r.termination);
     let status = if r.converged {
         "converged".to_string()
+    } else if kinematics_failed {
+        "quasi-static state converged".to_string()
     } else if r.termination == raceway::Termination::LoadNotCarried {
         "LOAD NOT CARRIED".to_string()
     } else {
@@ -51,8 +59,18 @@ pub fn render(case: &Case, r: &Report) -> String {
     };
     let _ = writeln!(
         s,
-        "  solver: {status} in {} iterations, residual {:.2e} N (tolerance {:.2e} N)",
-        r.iterations, r.residual_n, r.tolerance_n
+        "  solver: {status} in {} iterations, residual {:.2e} N (tolerance {:.2e} N){}",
+        r.iterations,
+        r.residual_n,
+        r.tolerance_n,
+        if kinematics_failed {
+            format!(
+                "; the kinematics did NOT converge ({}, below)",
+                r.termination
+            )
+        } else {
+            String::new()
+        }
     );
     if !r.message.is_empty() {
         let _ = writeln!(s, "  {}", r.message);

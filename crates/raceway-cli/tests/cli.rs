@@ -424,6 +424,30 @@ fn non_convergence_exits_1_with_residual() {
     assert!(text(&out.stderr).contains("not converged"));
 }
 
+/// Kinematics that fail on a converged quasi-static state
+/// (cases/regression/dgbb-random-inner-land-floating.toml: under power minimisation every ball
+/// floats and no cage speed balances the cage) are counted in coupling iterations, not in the
+/// quasi-static Newton's iterations and force residual (which had read "after 12 iterations,
+/// residual 2.5e-10 N" for a failure), on stderr and in the summary.
+#[test]
+fn failed_kinematics_are_counted_in_coupling_iterations() {
+    let path = "cases/regression/dgbb-random-inner-land-floating.toml";
+    let out = raceway(&["run", path]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("not converged (cage-not-converged) after 0 completed coupling iterations: "),
+        "{err}"
+    );
+    assert!(!err.contains("iterations, residual"), "{err}");
+    let summary = text(&out.stdout);
+    assert!(
+        summary.contains("solver: quasi-static state converged in ")
+            && summary.contains("the kinematics did NOT converge (cage-not-converged, below)"),
+        "{summary}"
+    );
+}
+
 #[test]
 fn load_beyond_the_shoulder_exits_1() {
     let case = std::fs::read_to_string(workspace().join("cases/4pcbb-13.toml")).expect("read");

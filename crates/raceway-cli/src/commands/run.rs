@@ -50,14 +50,25 @@ pub fn run(path: &Path, options: &RunOptions) -> Result<(), Failure> {
         print!("{}", summary::render(&case, &report));
     }
     if report.converged {
-        Ok(())
-    } else {
-        eprintln!(
+        return Ok(());
+    }
+    match &report.kinematics {
+        // The quasi-static state converged and the kinematics did not: their count and
+        // change, not the quasi-static Newton's.
+        Some(k) if !k.converged && k.termination == report.termination => eprintln!(
+            "error: not converged ({}) after {} completed coupling iterations{}: {}",
+            k.termination,
+            k.coupling_iterations,
+            k.coupling_change
+                .map_or(String::new(), |c| format!(", coupling change {c:.3e}")),
+            report.message
+        ),
+        _ => eprintln!(
             "error: not converged ({}) after {} iterations, residual {:.3e} N: {}",
             report.termination, report.iterations, report.residual_n, report.message
-        );
-        Err(Failure::NotConverged)
+        ),
     }
+    Err(Failure::NotConverged)
 }
 
 /// Validates the case at `path` without solving it.

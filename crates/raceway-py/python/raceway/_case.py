@@ -119,9 +119,19 @@ class Case:
         result = Result(report.json(False), report.json(True))
         if strict and not result.converged:
             d = result.to_dict()
+            k = d.get("kinematics") or {}
+            if k and not k.get("converged") and k.get("termination") == d.get("termination"):
+                # The quasi-static state converged, the kinematics did not: their count.
+                change = k.get("coupling_change")
+                counted = f"{k.get('coupling_iterations')} completed coupling iterations" + (
+                    f", coupling change {change:.3e}" if change is not None else ""
+                )
+            else:
+                counted = (
+                    f"{d.get('iterations')} iterations, residual {d.get('residual_n')} N"
+                )
             raise NotConverged(
-                f"{self.name}: not converged ({d.get('termination')}) after "
-                f"{d.get('iterations')} iterations, residual {d.get('residual_n')} N: "
+                f"{self.name}: not converged ({d.get('termination')}) after {counted}: "
                 f"{d.get('message')}",
                 result,
             )

@@ -108,3 +108,20 @@ def test_not_converged_carries_the_partial_result(cli, tmp_path):
     # strict=False gives the same result without raising.
     assert case.solve(strict=False).to_dict() == expected
     assert pickle.loads(pickle.dumps(info.value)).result.to_dict() == expected
+
+
+def test_failed_kinematics_report_their_coupling_not_the_quasi_static_newton(cli):
+    # cases/regression/dgbb-random-inner-land-floating.toml: the quasi-static state converges,
+    # power minimisation finds no cage balance (every ball floats). The message counts the
+    # coupling iterations (none completed), as the CLI's does, not the quasi-static Newton's.
+    path = CASES / "regression" / "dgbb-random-inner-land-floating.toml"
+    p = run_cli(cli, "run", str(path), "--json", ok=(1,))
+    expected = json.loads(p.stdout)
+    assert expected["kinematics"]["termination"] == "cage-not-converged"
+    with pytest.raises(raceway.NotConverged) as info:
+        raceway.Case.from_toml(path).solve()
+    message = str(info.value)
+    assert "after 0 completed coupling iterations" in message
+    assert "residual" not in message.split(":")[1]
+    assert "after 0 completed coupling iterations" in p.stderr
+    assert expected["message"] in message

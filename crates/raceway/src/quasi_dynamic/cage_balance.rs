@@ -597,10 +597,19 @@ impl QuasiDynamicProblem {
                 // Every ball floating: under power minimisation a floating ball follows any
                 // cage speed with no pocket force, so the land's drag alone acts on the cage
                 // and vanishes only at the guiding ring's speed (docs/model.md §8.4).
-                let reason = if only_land_drag(&x) {
-                    format!("; {FLOATING}")
-                } else {
-                    String::new()
+                // (Or where the search passed: it then ran on to states the balls leave their
+                // float in, braking or driving the cage the same way.)
+                let floated = solved.iter().filter(|e| only_land_drag(e));
+                let range = floated.fold(None, |r: Option<(f64, f64)>, e| {
+                    let v = e.cage_speed;
+                    Some(r.map_or((v, v), |(a, b)| (a.min(v), b.max(v))))
+                });
+                let reason = match range {
+                    _ if only_land_drag(&x) => format!("; {FLOATING}"),
+                    Some((a, b)) => format!(
+                        "; from {a:.4} to {b:.4} rad/s (cage speeds the search passed) {FLOATING}"
+                    ),
+                    None => String::new(),
                 };
                 return Err(CageFailure::Failed(format!(
                     "the cage torque balance has no root between the ring speeds {lo:.3} and {hi:.3} rad/s (torque {:.3e} N m at ω_c = {w:.4} rad/s){reason}",
