@@ -35,6 +35,21 @@ fn under_equilibrium(
     eq
 }
 
+/// Solves the regression case `file` under power minimisation, asserts that it fails the cage
+/// balance with a message containing each of `words`, and returns its equilibrium solution
+/// (asserted converged).
+fn fails_the_cage_balance_saying(file: &str, words: &[&str]) -> QuasiDynamicSolution {
+    let case = case(file, &[]);
+    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
+    let s = p.solve(&case.solver);
+    assert!(!s.status.converged());
+    assert_eq!(s.status.reason, raceway::Termination::CageNotConverged);
+    for w in words {
+        assert!(s.status.message.contains(w), "{}", s.status.message);
+    }
+    under_equilibrium(&p, &case)
+}
+
 fn solve(file: &str, values: &[(&str, f64)]) -> QuasiDynamicSolution {
     let case = case(file, values);
     let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
@@ -193,18 +208,10 @@ fn a_braked_floating_cage_balances_where_its_balls_reach_the_walls() {
 /// (never a result) and the message says why; equilibrium converges.
 #[test]
 fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
-    use raceway::Termination;
-    let case = case("dgbb-random-inner-land-floating.toml", &[]);
-    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
-    let s = p.solve(&case.solver);
-    assert!(!s.status.converged());
-    assert_eq!(s.status.reason, Termination::CageNotConverged);
-    assert!(
-        s.status.message.contains("every ball floats in its pocket"),
-        "{}",
-        s.status.message
+    fails_the_cage_balance_saying(
+        "dgbb-random-inner-land-floating.toml",
+        &["every ball floats in its pocket"],
     );
-    under_equilibrium(&p, &case);
 }
 
 /// A cage braked along floating balls (cases/regression/dgbb-random-outer-land-braked-cage.toml):
@@ -217,19 +224,13 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
 /// converge). Equilibrium converges with a small cage slip.
 #[test]
 fn a_cage_braked_along_floating_balls_fails_and_says_why() {
-    use raceway::Termination;
-    let case = case("dgbb-random-outer-land-braked-cage.toml", &[]);
-    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
-    let s = p.solve(&case.solver);
-    assert!(!s.status.converged());
-    assert_eq!(s.status.reason, Termination::CageNotConverged);
-    for words in [
-        "in the state of the previous geometry",
-        "every ball floats in its pocket",
-    ] {
-        assert!(s.status.message.contains(words), "{}", s.status.message);
-    }
-    let eq = under_equilibrium(&p, &case);
+    let eq = fails_the_cage_balance_saying(
+        "dgbb-random-outer-land-braked-cage.toml",
+        &[
+            "in the state of the previous geometry",
+            "every ball floats in its pocket",
+        ],
+    );
     assert!(eq.cage_slip.abs() < 0.05, "cage slip {}", eq.cage_slip);
 }
 
@@ -241,21 +242,15 @@ fn a_cage_braked_along_floating_balls_fails_and_says_why() {
 /// the torque at the end of the range). Equilibrium converges on a skidding cage.
 #[test]
 fn a_light_load_cage_without_a_balance_names_where_its_balls_float() {
-    use raceway::Termination;
-    let case = case("dgbb-random-outer-land-light-load.toml", &[]);
-    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
-    let s = p.solve(&case.solver);
-    assert!(!s.status.converged());
-    assert_eq!(s.status.reason, Termination::CageNotConverged);
-    for words in [
-        "the cage torque balance has no root",
-        "rad/s (cage speeds the search passed) every ball floats in its pocket",
-    ] {
-        assert!(s.status.message.contains(words), "{}", s.status.message);
-    }
+    let eq = fails_the_cage_balance_saying(
+        "dgbb-random-outer-land-light-load.toml",
+        &[
+            "the cage torque balance has no root",
+            "rad/s (cage speeds the search passed) every ball floats in its pocket",
+        ],
+    );
     // The balls' centrifugal force (≈ 470 N each) dwarfs the thrust share (≈ 24 N per ball):
     // the cage lags their rolling by several per cent, not by half (18.8 % measured).
-    let eq = under_equilibrium(&p, &case);
     assert!(
         eq.cage_slip > 0.05 && eq.cage_slip < 0.5,
         "cage slip {}",

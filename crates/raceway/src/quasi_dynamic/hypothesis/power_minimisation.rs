@@ -632,7 +632,6 @@ fn minimise(
         }
         let ss = sr.norm_squared();
         if ss > 1e-30 * dw.norm_squared().max(f64::MIN_POSITIVE) {
-            let uncorrected = trial_opt.reduced_hessian - correction;
             let r = yr - trial_opt.reduced_hessian * sr;
             let mut update = (r * sr.transpose() + sr * r.transpose()) / ss
                 - sr * sr.transpose() * (r.dot(&sr) / (ss * ss));
@@ -642,7 +641,6 @@ fn minimise(
             if update.iter().all(|v| v.is_finite()) {
                 correction += update;
             }
-            let _ = uncorrected;
         }
         p = trial;
         opt = Optimality::of(&p, regime, &correction);
