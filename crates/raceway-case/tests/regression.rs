@@ -36,9 +36,12 @@ fn under_equilibrium(
 }
 
 /// Solves the regression case `file` under power minimisation, asserts that it fails the cage
-/// balance with a message containing each of `words`, and returns its equilibrium solution
-/// (asserted converged).
-fn fails_the_cage_balance_saying(file: &str, words: &[&str]) -> QuasiDynamicSolution {
+/// balance with a message containing each of `words`, and returns that failed solution and the
+/// equilibrium one (asserted converged).
+fn fails_the_cage_balance_saying(
+    file: &str,
+    words: &[&str],
+) -> (QuasiDynamicSolution, QuasiDynamicSolution) {
     let case = case(file, &[]);
     let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
     let s = p.solve(&case.solver);
@@ -47,7 +50,8 @@ fn fails_the_cage_balance_saying(file: &str, words: &[&str]) -> QuasiDynamicSolu
     for w in words {
         assert!(s.status.message.contains(w), "{}", s.status.message);
     }
-    under_equilibrium(&p, &case)
+    let eq = under_equilibrium(&p, &case);
+    (s, eq)
 }
 
 fn solve(file: &str, values: &[(&str, f64)]) -> QuasiDynamicSolution {
@@ -224,11 +228,12 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
 /// converge). Equilibrium converges with a small cage slip.
 #[test]
 fn a_cage_braked_along_floating_balls_fails_and_says_why() {
-    let eq = fails_the_cage_balance_saying(
+    let (_, eq) = fails_the_cage_balance_saying(
         "dgbb-random-outer-land-braked-cage.toml",
         &[
             "in the state of the previous geometry",
-            "every ball floats in its pocket",
+            "a sliding state, on the side of its longer share",
+            "every ball floated in its pocket",
         ],
     );
     assert!(eq.cage_slip.abs() < 0.05, "cage slip {}", eq.cage_slip);
@@ -242,15 +247,22 @@ fn a_cage_braked_along_floating_balls_fails_and_says_why() {
 /// the torque at the end of the range). Equilibrium converges on a skidding cage.
 #[test]
 fn a_light_load_cage_without_a_balance_names_where_its_balls_float() {
-    let eq = fails_the_cage_balance_saying(
+    let (s, eq) = fails_the_cage_balance_saying(
         "dgbb-random-outer-land-light-load.toml",
         &[
             "the cage torque balance has no root",
-            "rad/s (cage speeds the search passed) every ball floats in its pocket",
+            "of the cage speeds the search tried",
+            "every ball floated in its pocket",
         ],
     );
+    // Its first geometry's state had every ball on its front wall: nothing is said of it.
+    assert!(
+        !s.status.message.contains("previous geometry"),
+        "{}",
+        s.status.message
+    );
     // The balls' centrifugal force (≈ 470 N each) dwarfs the thrust share (≈ 24 N per ball):
-    // the cage lags their rolling by several per cent, not by half (18.8 % measured).
+    // the cage lags their rolling markedly (18.8 % measured), though not by half.
     assert!(
         eq.cage_slip > 0.05 && eq.cage_slip < 0.5,
         "cage slip {}",

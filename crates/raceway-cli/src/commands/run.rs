@@ -56,9 +56,10 @@ pub fn run(path: &Path, options: &RunOptions) -> Result<(), Failure> {
         // The quasi-static state converged and the kinematics did not: their count and
         // change, not the quasi-static Newton's.
         Some(k) if !k.converged && k.termination == report.termination => eprintln!(
-            "error: not converged ({}) after {} completed coupling iterations{}: {}",
+            "error: not converged ({}) after {} completed coupling iteration{}{}: {}",
             k.termination,
             k.coupling_iterations,
+            if k.coupling_iterations == 1 { "" } else { "s" },
             k.coupling_change
                 .map_or(String::new(), |c| format!(", coupling change {c:.3e}")),
             report.message

@@ -122,10 +122,12 @@ class Case:
             k = d.get("kinematics") or {}
             if k and not k.get("converged") and k.get("termination") == d.get("termination"):
                 # The quasi-static state converged, the kinematics did not: their count.
-                change = k.get("coupling_change")
-                counted = f"{k.get('coupling_iterations')} completed coupling iterations" + (
-                    f", coupling change {change:.3e}" if change is not None else ""
-                )
+                n, change = k.get("coupling_iterations"), k.get("coupling_change")
+                counted = f"{n} completed coupling iteration{'' if n == 1 else 's'}"
+                if change is not None:
+                    # As the CLI prints it (Rust's {:.3e}: no sign or padding in the exponent).
+                    mantissa, exponent = f"{change:.3e}".split("e")
+                    counted += f", coupling change {mantissa}e{int(exponent)}"
             else:
                 counted = (
                     f"{d.get('iterations')} iterations, residual {d.get('residual_n')} N"

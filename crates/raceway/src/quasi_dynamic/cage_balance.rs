@@ -597,19 +597,25 @@ impl QuasiDynamicProblem {
                 // Every ball floating: under power minimisation a floating ball follows any
                 // cage speed with no pocket force, so the land's drag alone acts on the cage
                 // and vanishes only at the guiding ring's speed (docs/model.md §8.4).
-                // (Or where the search passed: it then ran on to states the balls leave their
-                // float in, braking or driving the cage the same way.)
-                let floated = solved.iter().filter(|e| only_land_drag(e));
-                let range = floated.fold(None, |r: Option<(f64, f64)>, e| {
-                    let v = e.cage_speed;
-                    Some(r.map_or((v, v), |(a, b)| (a.min(v), b.max(v))))
-                });
-                let reason = match range {
+                // Or at some of the cage speeds the search tried before it ran on to states
+                // in which the balls leave their float: those are named.
+                let floated: Vec<f64> = solved
+                    .iter()
+                    .filter(|e| only_land_drag(e))
+                    .map(|e| e.cage_speed)
+                    .collect();
+                let (a, b) = floated
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                        (a.min(v), b.max(v))
+                    });
+                let reason = match floated.len() {
                     _ if only_land_drag(&x) => format!("; {FLOATING}"),
-                    Some((a, b)) => format!(
-                        "; from {a:.4} to {b:.4} rad/s (cage speeds the search passed) {FLOATING}"
+                    0 => String::new(),
+                    1 => format!("; at the cage speed {a:.4} rad/s the search tried, {FLOATED}"),
+                    n => format!(
+                        "; at {n} of the cage speeds the search tried, {a:.4} to {b:.4} rad/s, {FLOATED}"
                     ),
-                    None => String::new(),
                 };
                 return Err(CageFailure::Failed(format!(
                     "the cage torque balance has no root between the ring speeds {lo:.3} and {hi:.3} rad/s (torque {:.3e} N m at ω_c = {w:.4} rad/s){reason}",
@@ -653,8 +659,11 @@ impl QuasiDynamicProblem {
 /// Why power minimisation can leave the cage unbalanced (docs/model.md §8.4).
 pub(super) const FLOATING: &str = "every ball floats in its pocket (no pocket force) and the land's drag alone acts on the cage, driving it to the guiding ring's speed: the hypothesis has no steady state here, the equilibrium hypothesis balances the cage through the balls' tangential force balance";
 
-/// Whether every ball of `e` floats in its pocket (the state carried, of a sliding state the
-/// side with the larger share), so that the cage torque is the land's drag alone.
+/// The same, of states met before (at other cage speeds, or on another geometry).
+pub(super) const FLOATED: &str = "every ball floated in its pocket (no pocket force) and only the land's drag acted on the cage, driving it towards the guiding ring's speed: a floating ball follows any cage speed, so power minimisation does not hold the cage there; the equilibrium hypothesis balances the cage through the balls' tangential force balance";
+
+/// Whether every ball of `e` floats in its pocket (the state carried; of a sliding state the
+/// side with the larger share), so that in that state only the land's drag acts on the cage.
 pub(super) fn only_land_drag(e: &CageEvaluation) -> bool {
     e.land_torque != 0.0 && e.motions.iter().all(|m| m.pocket == PocketRegime::Floating)
 }

@@ -13,7 +13,7 @@
 //! quasi-static state is solved again with the new loading (relaxed if the residual grows) and
 //! the kinematics are continued from their last solution.
 
-use super::cage_balance::{CageEvaluation, FLOATING, GlobalCheck, only_land_drag};
+use super::cage_balance::{CageEvaluation, FLOATED, FLOATING, GlobalCheck, only_land_drag};
 use super::solution;
 use super::{
     BallForceModel, BallStart, KinematicHypothesis, PocketRegime, QuasiDynamicProblem,
@@ -300,8 +300,9 @@ impl QuasiDynamicProblem {
         let mut history: Vec<f64> = Vec::new();
         // Why the last search for states of lower power on a converged geometry failed.
         let mut unsearched: Option<String> = None;
-        // The cage speed of the last geometry's state if every ball floated in it.
-        let mut floated: Option<f64> = None;
+        // The cage speed of the last geometry's state if every ball floated in it, and whether
+        // that state was a sliding one (every ball floating on its side of larger share).
+        let mut floated: Option<(f64, bool)> = None;
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for on the first geometry, and (power
             // minimisation) on every geometry the loading converges on, below.
@@ -334,10 +335,17 @@ impl QuasiDynamicProblem {
                             // The class behind the failure, when the state the coupling came
                             // from was carried by floating balls (docs/model.md §8.4).
                             let ring = qs.speeds().inner.abs().max(qs.speeds().outer.abs());
+                            // (Not twice: a search that met floating balls itself says so.)
+                            let named = message.contains(FLOATING) || message.contains(FLOATED);
                             let message = match floated {
-                                Some(w) if ring > 0.0 => format!(
-                                    "{message}; in the state of the previous geometry (ω_c = {w:.4} rad/s, {:.3} % of the ring speed) {FLOATING}",
-                                    100.0 * w / ring
+                                Some((w, sliding)) if ring > 0.0 && !named => format!(
+                                    "{message}; in the state of the previous geometry (ω_c = {w:.4} rad/s, {:.3} % of the ring speed{}) {FLOATED}",
+                                    100.0 * w / ring,
+                                    if sliding {
+                                        "; a sliding state, on the side of its longer share"
+                                    } else {
+                                        ""
+                                    }
                                 ),
                                 _ => message,
                             };
@@ -495,7 +503,8 @@ impl QuasiDynamicProblem {
             }
             cage_speed = evaluation.cage_speed;
             history.push(cage_speed);
-            floated = only_land_drag(&evaluation).then_some(cage_speed);
+            floated =
+                only_land_drag(&evaluation).then_some((cage_speed, evaluation.sliding.is_some()));
             current = next;
             imposed = Some(loading);
         }
