@@ -264,7 +264,7 @@ fn render_kinematics(s: &mut String, r: &Report) {
     let Some(k) = &r.kinematics else { return };
     let _ = writeln!(
         s,
-        "\nQuasi-dynamic kinematics ({}): {} after {} coupling iterations (change {})",
+        "\nQuasi-dynamic kinematics ({}): {} after {} coupling iteration{} (change {})",
         k.hypothesis,
         if k.converged {
             "converged".to_string()
@@ -272,6 +272,7 @@ fn render_kinematics(s: &mut String, r: &Report) {
             format!("NOT CONVERGED ({})", k.termination)
         },
         k.coupling_iterations,
+        if k.coupling_iterations == 1 { "" } else { "s" },
         k.coupling_change
             .map_or("n/a".to_string(), |c| format!("{c:.1e}"))
     );
