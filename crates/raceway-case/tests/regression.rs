@@ -228,13 +228,20 @@ fn a_cage_no_ball_drives_has_no_power_minimisation_state() {
 /// converge). Equilibrium converges with a small cage slip.
 #[test]
 fn a_cage_braked_along_floating_balls_fails_and_says_why() {
-    let (_, eq) = fails_the_cage_balance_saying(
+    let (s, eq) = fails_the_cage_balance_saying(
         "dgbb-random-outer-land-braked-cage.toml",
         &[
             "in the state of the previous geometry",
             "a sliding state, on the side of its longer share",
             "every ball floated in its pocket",
         ],
+    );
+    // Named once, whichever search met the floating balls.
+    let m = &s.status.message;
+    assert_eq!(
+        m.matches("floats in its pocket").count() + m.matches("floated in its pocket").count(),
+        1,
+        "{m}"
     );
     assert!(eq.cage_slip.abs() < 0.05, "cage slip {}", eq.cage_slip);
 }
