@@ -44,10 +44,7 @@ pub fn render(case: &Case, r: &Report) -> String {
     let _ = writeln!(s, "  model: {}", b.model);
     // A quasi-static state that converged under kinematics that did not: the line is the
     // quasi-static solver's, the kinematics' failure follows below.
-    let kinematics_failed = r
-        .kinematics
-        .as_ref()
-        .is_some_and(|k| !k.converged && k.termination == r.termination);
+    let kinematics_failed = r.failed_kinematics().is_some();
     let status = if r.converged {
         "converged".to_string()
     } else if kinematics_failed {

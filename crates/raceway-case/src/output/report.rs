@@ -515,6 +515,15 @@ fn ball_report(b: &BallResult) -> BallReport {
 }
 
 impl Report {
+    /// The kinematics that did not converge on a quasi-static state that did (their reason is
+    /// then the report's termination; its iterations and residual stay the quasi-static
+    /// Newton's).
+    pub fn failed_kinematics(&self) -> Option<&KinematicsReport> {
+        self.kinematics
+            .as_ref()
+            .filter(|k| !k.converged && k.termination == self.termination)
+    }
+
     /// The report of `solution`, the solution of `case` (either analysis).
     pub fn of(case: &Case, solution: &AnalysisSolution) -> Self {
         let mut report = match solution {

@@ -52,10 +52,10 @@ pub fn run(path: &Path, options: &RunOptions) -> Result<(), Failure> {
     if report.converged {
         return Ok(());
     }
-    match &report.kinematics {
+    match report.failed_kinematics() {
         // The quasi-static state converged and the kinematics did not: their count and
         // change, not the quasi-static Newton's.
-        Some(k) if !k.converged && k.termination == report.termination => eprintln!(
+        Some(k) => eprintln!(
             "error: not converged ({}) after {} completed coupling iteration{}{}: {}",
             k.termination,
             k.coupling_iterations,
@@ -64,7 +64,7 @@ pub fn run(path: &Path, options: &RunOptions) -> Result<(), Failure> {
                 .map_or(String::new(), |c| format!(", coupling change {c:.3e}")),
             report.message
         ),
-        _ => eprintln!(
+        None => eprintln!(
             "error: not converged ({}) after {} iterations, residual {:.3e} N: {}",
             report.termination, report.iterations, report.residual_n, report.message
         ),
