@@ -334,7 +334,7 @@ impl QuasiDynamicProblem {
                         _ => {
                             // The class behind the failure, when the state the coupling came
                             // from was carried by floating balls (docs/model.md §8.4).
-                            let ring = qs.speeds().inner.abs().max(qs.speeds().outer.abs());
+                            let ring = qs.speeds().fastest();
                             // (Not twice: a search that met floating balls itself says so.)
                             let named = message.contains(FLOATING) || message.contains(FLOATED);
                             let message = match floated {
@@ -668,7 +668,7 @@ fn race_control_loading(qs: &QuasiStaticSolution) -> TangentialLoading {
 /// their ω_c/ω_ring values and, when they go up and down in turn, that the kinematics switch
 /// between branches from one geometry to the next (a cycle no relaxation of the loading ends).
 fn cycle_note(history: &[f64], speeds: crate::Speeds) -> String {
-    let reference = speeds.inner.abs().max(speeds.outer.abs());
+    let reference = speeds.fastest();
     if history.len() < 4 || reference <= 0.0 {
         return String::new();
     }

@@ -111,7 +111,7 @@ pub fn network_input(
         SurfaceMedium::Oil => 1.0,
         SurfaceMedium::Mixture => parker_oil_fraction(
             lubrication.oil_flow,
-            speeds.inner.abs().max(speeds.outer.abs()),
+            speeds.fastest(),
             d_m,
             problem.options.tribology.oil_fraction_unit,
         ),

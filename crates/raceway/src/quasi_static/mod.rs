@@ -87,6 +87,11 @@ pub struct Speeds {
 }
 
 impl Speeds {
+    /// The faster ring's speed max(|ω_i|, |ω_e|) [rad/s].
+    pub fn fastest(&self) -> f64 {
+        self.inner.abs().max(self.outer.abs())
+    }
+
     /// Whether either ring turns.
     pub fn any_rotation(&self) -> bool {
         self.inner != 0.0 || self.outer != 0.0
