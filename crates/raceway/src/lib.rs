@@ -66,6 +66,10 @@
 //!   analysis solves it with the kinematics when asked.
 //! - [`analysis`]: one entry point for either analysis.
 
+// The crate's own name in its unit tests, which share the benches' inputs (benches/common.rs).
+#[cfg(test)]
+extern crate self as raceway;
+
 pub mod analysis;
 pub mod cage;
 pub mod clearance;

@@ -16,15 +16,28 @@
 //! power. These are the Karush–Kuhn–Tucker conditions of the nonsmooth problem; no smoothing.
 //!
 //! ## Each smooth problem
-//! A feasible sequential-quadratic method: from a point on the constraint manifold (q = 0, and
-//! F = 0 when floating), the least-squares multipliers, the Lagrangian's Hessian
-//! ∇²P + λ∇²q (+ ν∇²F) projected on the tangent space (orthonormal basis Z of the constraints'
-//! normals), the Newton step there (negative curvature reflected, |step| ≤ 5 % of |ω|), then
-//! back to the manifold: along the ray of ω for q alone (Newton in |ω| with the exact slope,
-//! safeguarded by a bracket), by Gauss–Newton in the normal space for q and F. A step is kept
-//! when the power falls (Armijo) or, within 10⁻⁸ P, when the reduced gradient falls. Converged
-//! when |Zᵀ∇P| ≤ 10⁻⁹|∇P| with the constraints to 10⁻¹⁰; the reduced Hessian must then be
-//! positive definite (a minimum, not a saddle).
+//! First sequential quadratic programming in the full space ([`minimise_sqp`]: the
+//! Karush–Kuhn–Tucker step, an ℓ₁ merit, a second-order correction); where it fails, a feasible
+//! method on the constraint manifold (q = 0, and F = 0 when floating). On a wall ([`minimise`])
+//! the manifold is a surface: the least-squares multipliers, the Lagrangian's Hessian
+//! ∇²P + λ∇²q projected on the tangent space (orthonormal basis Z of the constraint's normal),
+//! the Newton step there (negative curvature reflected, |step| ≤ 5 % of |ω|), then back to the
+//! manifold along the ray of ω (Newton in |ω| with the exact slope, safeguarded by a bracket);
+//! a step is kept when the power falls (Armijo) or, within 10⁻⁶ P, when the reduced gradient
+//! falls. Floating ([`minimise_on_curve`]) the manifold is a curve: the root of the power's
+//! derivative along it, bracketed, every point restored by Gauss–Newton in the normal space of
+//! q and F. Converged when |Zᵀ∇P| ≤ 10⁻⁹|∇P| with the constraints to 10⁻¹⁰; the reduced Hessian
+//! must then be positive definite (a minimum, not a saddle).
+//!
+//! The power's quadrature sum is not a smooth function of ω to better than ~10⁻⁵ of itself
+//! (the split rule's error moves with its cuts: 3·10⁻⁵ between points 0.4 rad/s apart on the
+//! combined-load 4PCBB-1234 at 12 × 10), while its exact gradient is the integral's to the
+//! rule's accuracy; so the full-space method accepts a step whose power rises by up to 10⁻⁸ P,
+//! and the feasible one on a wall by up to 10⁻⁶ P, when the residual they solve for falls, and
+//! the floating curve is searched on the gradient alone. (Raising the full-space band to 10⁻⁶ P
+//! saves 7 % of the evaluations on the combined-load 4PCBB-1234 but leads the coupling of a
+//! random bearing of docs/model.md §8.4, seed 13 bearing 14, along a branch whose power keeps
+//! rising, and it fails; not adopted.)
 //!
 //! ## Global minimum
 //! P can have several local minima (a ball of three or four contacts can roll with one or
@@ -534,6 +547,9 @@ fn minimise(
     regime: Regime,
     scales: &Scales,
 ) -> Option<RegimeMinimum> {
+    if regime == Regime::Floating {
+        return minimise_on_curve(ball, start, cage_speed, scales);
+    }
     let mut correction = Matrix2::zeros();
     let mut p = restore(ball, start, cage_speed, regime, scales)?;
     let mut opt = Optimality::of(&p, regime, &correction);
@@ -646,6 +662,128 @@ fn minimise(
         opt = Optimality::of(&p, regime, &correction);
     }
     Some(done(p, opt, MAX_ITERATIONS))
+}
+
+/// The floating regime's minimum from `start`: on the curve q = 0, F = 0 (one dimension) the
+/// root of the power's derivative along it, g = dP/ds = t·∇P (t the curve's unit tangent,
+/// oriented continuously along the path), every point restored onto the curve by
+/// [`normal_newton`]. Until g changes sign the steps go downhill along t, Newton's step with
+/// the secant curvature of the last two points (else the analytic one) within a trust length
+/// that starts at 0.25 % of |ω| and doubles while g keeps its sign (up to 5 %); then the
+/// bracket (g < 0 at one end, > 0 at the other) holds a minimum, and the next point is the
+/// chord's regula falsi point, Illinois variant (Dahlquist & Björck 1974, §6.2), restored.
+/// The derivative is the merit, not the power: along this curve the power's quadrature sum
+/// varies, between points 0.4 rad/s apart on a ball turning at 4 000 rad/s, by up to 3·10⁻⁵ of
+/// itself in ways its exact gradient does not follow (the split 12 × 10 rule's power error
+/// moving with the cuts), more than the power change the gradient predicts; a descent test on
+/// the power values then stalled at a reduced gradient ~10⁻² of |∇P| (measured on the
+/// combined-load 4PCBB-1234, 2026-12-25). The curvature reported is the secant's across the
+/// last step, kept as the correction of the reduced Hessian.
+fn minimise_on_curve(
+    ball: &BallForceModel,
+    start: Vector3<f64>,
+    cage_speed: f64,
+    scales: &Scales,
+) -> Option<RegimeMinimum> {
+    let regime = Regime::Floating;
+    let zero = Matrix2::zeros();
+    let mut p = restore(ball, start, cage_speed, regime, scales)?;
+    let mut opt = Optimality::of(&p, regime, &zero);
+    let mut orientation = 1.0;
+    // The bracket: the last points with g < 0 (the minimum lies ahead along t) and g > 0, and
+    // which end the last point replaced (Illinois: an end kept twice has its g halved).
+    let mut lower: Option<(Vector3<f64>, f64)> = None;
+    let mut upper: Option<(Vector3<f64>, f64)> = None;
+    let mut replaced: Option<bool> = None;
+    let mut previous: Option<(Vector3<f64>, f64)> = None;
+    let mut curvature: Option<f64> = None;
+    let mut trust = 2.5e-3 * p.omega.norm();
+    let done = |p: Point, opt: Optimality, iterations: usize, curvature: Option<f64>| {
+        let mut correction = Matrix2::zeros();
+        if let Some(c) = curvature {
+            correction[(0, 0)] = c - opt.reduced_hessian[(0, 0)];
+        }
+        let optimality = Optimality::of(&p, regime, &correction);
+        RegimeMinimum {
+            regime,
+            point: p,
+            optimality,
+            iterations,
+            converged: optimality.stationarity() <= ACCEPTED,
+            degenerate: false,
+        }
+    };
+    for iteration in 0..MAX_ITERATIONS {
+        let tangent = opt.tangent[0] * orientation;
+        let g = opt.reduced_gradient[0] * orientation;
+        if let Some((wp, gp)) = previous {
+            let ds = tangent.dot(&(p.omega - wp));
+            let secant = (g - gp) / ds;
+            curvature = (secant.is_finite() && secant > 0.0).then_some(secant);
+        }
+        if opt.stationarity() <= 1e-9 {
+            return Some(done(p, opt, iteration, curvature));
+        }
+        let upper_side = g > 0.0;
+        if upper_side {
+            upper = Some((p.omega, g));
+        } else {
+            lower = Some((p.omega, g));
+        }
+        let next = match (lower, upper) {
+            (Some((a, ga)), Some((b, gb))) => {
+                if let Some(last) = replaced
+                    && last == upper_side
+                {
+                    // The other end kept twice: its g halved.
+                    if upper_side {
+                        lower = Some((a, 0.5 * ga));
+                    } else {
+                        upper = Some((b, 0.5 * gb));
+                    }
+                }
+                let ((a, ga), (b, gb)) = (lower?, upper?);
+                if (b - a).norm() <= 1e-13 * p.omega.norm() {
+                    // A kink of the sums' derivative, not a stationary point.
+                    return Some(done(p, opt, iteration, curvature));
+                }
+                a + (b - a) * (ga / (ga - gb))
+            }
+            _ => {
+                let h = curvature.or_else(|| {
+                    let analytic = opt.reduced_hessian[(0, 0)];
+                    (analytic > 0.0).then_some(analytic)
+                });
+                let length = h.map_or(trust, |h| (g.abs() / h).min(trust));
+                if let Some((wp, gp)) = previous
+                    && gp * g > 0.0
+                    && (p.omega - wp).norm() >= 0.5 * trust
+                {
+                    trust = (2.0 * trust).min(0.05 * p.omega.norm());
+                }
+                p.omega - tangent * (g.signum() * length)
+            }
+        };
+        replaced = Some(upper_side);
+        // Restored from the predicted point; a failed restoration halves the move.
+        let mut moved = None;
+        let mut delta = next - p.omega;
+        for _ in 0..8 {
+            if let Some(q) = restore(ball, p.omega + delta, cage_speed, regime, scales) {
+                moved = Some(q);
+                break;
+            }
+            delta *= 0.5;
+        }
+        let Some(q) = moved else {
+            return Some(done(p, opt, iteration, curvature));
+        };
+        previous = Some((p.omega, g));
+        p = q;
+        opt = Optimality::of(&p, regime, &zero);
+        orientation = opt.tangent[0].dot(&tangent).signum();
+    }
+    Some(done(p, opt, MAX_ITERATIONS, curvature))
 }
 
 /// The minimum of one smooth problem by sequential quadratic programming in the full space
@@ -1124,5 +1262,77 @@ fn finish(ball: &BallForceModel, m: &RegimeMinimum, iterations: usize) -> BallKi
         residual: m.residual(ball),
         converged: m.converged && m.residual(ball) <= ACCEPTED,
         known: [None; KNOWN_MINIMA],
+    }
+}
+
+// The benches' inputs, for the tests.
+#[cfg(test)]
+#[path = "../../../benches/common.rs"]
+mod inputs;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::SolverOptions;
+    use crate::quasi_dynamic::KinematicHypothesis;
+    use crate::traction::Quadrature;
+
+    /// The floating minimum of the first ball of the combined-load 4PCBB-1234 of the benches
+    /// (race-control geometry, ω_c = 461.950739 rad/s, split 12 × 10: the search rule), where
+    /// the power's sums are rough along the floating curve (see
+    /// [`minimise_on_curve`]), reached on the curve from starts 0.3–40 rad/s away in yaw and
+    /// 0.2 % away in magnitude (the feasible descent on the power values used before
+    /// 2026-12-25 stalled from 2.1 rad/s at a stationarity of 8·10⁻³, 50 iterations; this test
+    /// then fails). The reference is the minimum of the full-space method
+    /// ([`minimise_sqp`], Karush–Kuhn–Tucker steps from the minimum's neighbourhood), a
+    /// different path to the same point: both meet a stationarity of 10⁻⁹ of |∇P|, so 10⁻⁶ of
+    /// |ω_b| is far above their differences and far below any kinematic difference reported.
+    #[test]
+    fn a_floating_ball_reaches_its_minimum_on_the_curve() {
+        let mut p = super::inputs::quasi_dynamic_1234(
+            [10_000.0, 5_000.0, 0.0, 0.0, 0.0],
+            KinematicHypothesis::PowerMinimisation,
+        );
+        let mut options = *p.options();
+        options.tribology.quadrature = Quadrature::split(12, 10);
+        p = p.with_options(options).expect("valid options");
+        let qs = p.quasi_static().solve(&SolverOptions::default());
+        assert!(qs.status.converged(), "{:?}", qs.status);
+        let balls = p.ball_models(&qs);
+        let (ball, w) = (&balls[0], 461.950739);
+        let scales = Scales::of(ball);
+        let reference = minimise_sqp(
+            ball,
+            Vector3::new(-3661.17, 1747.23, 0.0),
+            w,
+            Regime::Floating,
+            &scales,
+        )
+        .filter(|m| m.converged && m.is_valid(&scales))
+        .expect("the full-space method converges next to the minimum")
+        .point
+        .omega;
+        for (yaw, magnitude) in [
+            (2.1, 1.0),
+            (-2.1, 1.0),
+            (5.0, 1.002),
+            (-0.3, 0.998),
+            (40.0, 1.0),
+        ] {
+            let start = (reference + Vector3::new(0.0, 0.0, yaw)) * magnitude;
+            let m = minimise_on_curve(ball, start, w, &scales).expect("restored onto the curve");
+            assert!(
+                m.converged && m.is_valid(&scales),
+                "from yaw {yaw}: stationarity {:.3e}",
+                m.optimality.stationarity()
+            );
+            let off = (m.point.omega - reference).norm() / reference.norm();
+            assert!(off < 1e-6, "from yaw {yaw}: {off:.3e} from the reference");
+            assert!(
+                m.iterations <= 15,
+                "from yaw {yaw}: {} iterations",
+                m.iterations
+            );
+        }
     }
 }
