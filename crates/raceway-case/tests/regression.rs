@@ -98,6 +98,32 @@ fn radially_loaded_209_runs_near_rolling() {
     }
 }
 
+/// A light combined load on a ball-guided cage with balls on both pocket walls
+/// (cases/regression/dgbb-random-ball-guided-light-load.toml, seed 12 bearing 2 of the random
+/// study). On the first pass's final geometry a state of lower power exists whose own coupling
+/// fails (two balls change wall within 10⁻⁸ rad/s of its cage root); the state left must then
+/// stand, so that the point converges (with the floating balls' solver of 2026-12-25 and
+/// without that fallback it failed, "the cage torque balance did not converge"). The values are
+/// those of the solver before 2026-12-25, a different path (23.33 W, 0.02944 N m,
+/// ω_c/ω_i = 0.44341); the states the two paths end on coexist (docs/model.md §8.4) and differ by
+/// 0.07 % in power and 0.3 % in friction torque, so 0.5 % and 1 % (0.01 % in cage speed).
+#[test]
+fn a_ball_guided_cage_with_balls_on_both_walls_converges() {
+    let s = solve("dgbb-random-ball-guided-light-load.toml", &[]);
+    assert!(s.status.converged(), "{:?}", s.status);
+    assert!(s.energy_balance_error < 1e-6, "{}", s.energy_balance_error);
+    // 7 552.4 rpm on the inner ring.
+    let ratio = s.cage_speed / (7552.4 * std::f64::consts::PI / 30.0);
+    assert!((ratio / 0.44341 - 1.0).abs() < 1e-4, "ω_c/ω_i = {ratio}");
+    let power = s.power.total();
+    assert!((power / 23.33 - 1.0).abs() < 5e-3, "{power} W");
+    assert!(
+        (s.friction_torque / 0.02944 - 1.0).abs() < 1e-2,
+        "{} N m",
+        s.friction_torque
+    );
+}
+
 /// Issue 9's target of a land-guided cage under light thrust at very high speed: the 35-mm
 /// TP-2275 bearing (667 N, d_m = 46.5 mm) with an inner-land cage at 72 000 rpm, 3.3·10⁶ d_m·n,
 /// converges under power minimisation with every balance, near rolling: measured against the

@@ -27,6 +27,20 @@ use crate::quasi_static::{
 use crate::traction::QuadratureScheme;
 use nalgebra::Vector3;
 
+/// A coupled state the coupling left for one of lower power found on its final geometry (power
+/// minimisation): every balance holds in it; if the coupling of the lower state fails, it is
+/// the answer, flagged (docs/model.md §8.5).
+struct LeftState {
+    geometry: QuasiStaticSolution,
+    evaluation: CageEvaluation,
+    imposed: Option<TangentialLoading>,
+    iteration: usize,
+    residual: f64,
+    /// Its power and that of the state found below it [W].
+    power: f64,
+    lower: f64,
+}
+
 /// Coupled states one operating point may leave for one of lower power (docs/model.md §8.4).
 const MAX_STATE_SWITCHES: usize = 4;
 
@@ -303,6 +317,37 @@ impl QuasiDynamicProblem {
         // The cage speed of the last geometry's state if every ball floated in it, and whether
         // that state was a sliding one (every ball floating on its side of larger share).
         let mut floated: Option<(f64, bool)> = None;
+        // The least-power coupled state left so far for one of lower power.
+        let mut left: Option<LeftState> = None;
+        // A failure after a coupled state was left: that state, flagged, instead.
+        let fail = |qs: QuasiStaticSolution,
+                    reason: Termination,
+                    message: String,
+                    iteration: usize,
+                    left: Option<LeftState>| {
+            match left {
+                Some(l) => {
+                    let mut geometry = l.geometry;
+                    geometry.diagnostics.push(format!(
+                        "power minimisation: on the final geometry of this state a state of lower power was found ({:.1} W against {:.1} W), but its own coupling failed after {} more coupling iteration(s) ({message}); the state reported satisfies every balance and every ball is at a local minimum of its power, but it is not the least-power state on its geometry (docs/model.md §8.5)",
+                        l.lower,
+                        l.power,
+                        iteration - l.iteration
+                    ));
+                    let status = Outcome::converged_after(l.iteration, l.residual, tolerance);
+                    solution::assemble(
+                        self,
+                        geometry,
+                        race_control.clone(),
+                        l.evaluation,
+                        l.imposed,
+                        pure_rolling,
+                        status,
+                    )
+                }
+                None => fail(qs, reason, message, iteration),
+            }
+        };
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for on the first geometry, and (power
             // minimisation) on every geometry the loading converges on, below.
@@ -354,6 +399,7 @@ impl QuasiDynamicProblem {
                                 Termination::CageNotConverged,
                                 message,
                                 iteration,
+                                left,
                             );
                         }
                     }
@@ -411,6 +457,17 @@ impl QuasiDynamicProblem {
                     // A state left before (the coupling from the lower one drifted back to it)
                     // is named once; every switch counts against the budget.
                     let here = self.bearing_power(&evaluation);
+                    if left.as_ref().is_none_or(|l| here < l.power) {
+                        left = Some(LeftState {
+                            geometry: current.clone(),
+                            evaluation: evaluation.clone(),
+                            imposed: imposed.clone(),
+                            iteration,
+                            residual,
+                            power: here,
+                            lower: self.bearing_power(&other),
+                        });
+                    }
                     switch_count += 1;
                     if !switches.iter().any(|p| (p / here - 1.0).abs() < 1e-4) {
                         switches.push(here);
@@ -423,7 +480,13 @@ impl QuasiDynamicProblem {
                             powers.join(", "),
                             self.bearing_power(&other)
                         );
-                        return fail(current, Termination::MaxIterations, message, iteration);
+                        return fail(
+                            current,
+                            Termination::MaxIterations,
+                            message,
+                            iteration,
+                            None,
+                        );
                     }
                     evaluation = other;
                     starts = other_starts;
@@ -490,6 +553,7 @@ impl QuasiDynamicProblem {
                         Termination::QuasiStaticFailed,
                         e.to_string(),
                         iteration,
+                        left,
                     );
                 }
             };
@@ -499,7 +563,13 @@ impl QuasiDynamicProblem {
                     "the coupled quasi-static solution failed: {}",
                     next.status.message
                 );
-                return fail(next, Termination::QuasiStaticFailed, message, iteration);
+                return fail(
+                    next,
+                    Termination::QuasiStaticFailed,
+                    message,
+                    iteration,
+                    left,
+                );
             }
             cage_speed = evaluation.cage_speed;
             history.push(cage_speed);
@@ -513,8 +583,10 @@ impl QuasiDynamicProblem {
             "the coupling did not converge in {n} iterations (coupling residual {last_residual:.3e}, tolerance {tolerance:.1e}){}",
             cycle_note(&history, qs.speeds())
         );
-        let mut solution = fail(current, Termination::MaxIterations, message, n);
-        solution.status.residual = last_residual;
+        let mut solution = fail(current, Termination::MaxIterations, message, n, left);
+        if !solution.status.converged() {
+            solution.status.residual = last_residual;
+        }
         solution
     }
 
