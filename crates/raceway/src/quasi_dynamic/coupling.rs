@@ -317,35 +317,39 @@ impl QuasiDynamicProblem {
         // The cage speed of the last geometry's state if every ball floated in it, and whether
         // that state was a sliding one (every ball floating on its side of larger share).
         let mut floated: Option<(f64, bool)> = None;
-        // The least-power coupled state left so far for one of lower power.
+        // The last coupled state left for one of lower power.
         let mut left: Option<LeftState> = None;
-        // A failure after a coupled state was left: that state, flagged, instead.
+        // A failure after a coupled state was left for a lower one: the state left, flagged,
+        // instead, if its assembly confirms its balances (the failure otherwise).
         let fail = |qs: QuasiStaticSolution,
                     reason: Termination,
                     message: String,
                     iteration: usize,
                     left: Option<LeftState>| {
-            match left {
-                Some(l) => {
-                    let mut geometry = l.geometry;
-                    geometry.diagnostics.push(format!(
-                        "power minimisation: on the final geometry of this state a state of lower power was found ({:.1} W against {:.1} W), but its own coupling failed after {} more coupling iteration(s) ({message}); the state reported satisfies every balance and every ball is at a local minimum of its power, but it is not the least-power state on its geometry (docs/model.md §8.5)",
-                        l.lower,
-                        l.power,
-                        iteration - l.iteration
-                    ));
-                    let status = Outcome::converged_after(l.iteration, l.residual, tolerance);
-                    solution::assemble(
-                        self,
-                        geometry,
-                        race_control.clone(),
-                        l.evaluation,
-                        l.imposed,
-                        pure_rolling,
-                        status,
-                    )
-                }
-                None => fail(qs, reason, message, iteration),
+            let Some(l) = left else {
+                return fail(qs, reason, message, iteration);
+            };
+            let mut geometry = l.geometry;
+            // The coupling iterations run in all (the failing one included).
+            let run = (iteration + 1).min(self.options.max_coupling_iterations);
+            geometry.diagnostics.push(format!(
+                "power minimisation: on the final geometry of this state a state of lower power was found ({:.1} W against {:.1} W), but the coupling from it failed ({message}; {run} coupling iterations in all); the state reported satisfies every balance and every ball is at a local minimum of its power, but it is not the least-power state on its geometry (docs/model.md §8.5)",
+                l.lower, l.power
+            ));
+            let status = Outcome::converged_after(l.iteration, l.residual, tolerance);
+            let kept = solution::assemble(
+                self,
+                geometry,
+                race_control.clone(),
+                l.evaluation,
+                l.imposed,
+                pure_rolling,
+                status,
+            );
+            if kept.status.converged() {
+                kept
+            } else {
+                fail(qs, reason, message, iteration)
             }
         };
         for iteration in 0..self.options.max_coupling_iterations {
@@ -457,17 +461,21 @@ impl QuasiDynamicProblem {
                     // A state left before (the coupling from the lower one drifted back to it)
                     // is named once; every switch counts against the budget.
                     let here = self.bearing_power(&evaluation);
-                    if left.as_ref().is_none_or(|l| here < l.power) {
-                        left = Some(LeftState {
-                            geometry: current.clone(),
-                            evaluation: evaluation.clone(),
-                            imposed: imposed.clone(),
-                            iteration,
-                            residual,
-                            power: here,
-                            lower: self.bearing_power(&other),
-                        });
+                    // Kept with the minima the search met (the lower state's among them), which
+                    // a continuation from it revisits.
+                    let mut kept = evaluation.clone();
+                    for (m, o) in kept.motions.iter_mut().zip(&other.motions) {
+                        m.remember(o);
                     }
+                    left = Some(LeftState {
+                        geometry: current.clone(),
+                        evaluation: kept,
+                        imposed: imposed.clone(),
+                        iteration,
+                        residual,
+                        power: here,
+                        lower: self.bearing_power(&other),
+                    });
                     switch_count += 1;
                     if !switches.iter().any(|p| (p / here - 1.0).abs() < 1e-4) {
                         switches.push(here);

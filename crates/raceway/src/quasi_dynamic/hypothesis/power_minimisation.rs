@@ -26,8 +26,9 @@
 //! a step is kept when the power falls (Armijo) or, within 10⁻⁶ P, when the reduced gradient
 //! falls. Floating ([`minimise_on_curve`]) the manifold is a curve: the root of the power's
 //! derivative along it, bracketed, every point restored by Gauss–Newton in the normal space of
-//! q and F. Converged when |Zᵀ∇P| ≤ 10⁻⁹|∇P| with the constraints to 10⁻¹⁰; the reduced Hessian
-//! must then be positive definite (a minimum, not a saddle).
+//! q and F. Iterated to |Zᵀ∇P| ≤ 10⁻⁹|∇P| with the constraints to 10⁻¹⁰, and accepted as
+//! converged at |Zᵀ∇P| ≤ 10⁻⁸|∇P|; the reduced Hessian must then be positive definite (a
+//! minimum, not a saddle).
 //!
 //! The power's quadrature sum is not a smooth function of ω to better than ~10⁻⁵ of itself
 //! (the split rule's error moves with its cuts: 3·10⁻⁵ between points 0.4 rad/s apart on the
@@ -35,9 +36,10 @@
 //! rule's accuracy; so the full-space method accepts a step whose power rises by up to 10⁻⁸ P,
 //! and the feasible one on a wall by up to 10⁻⁶ P, when the residual they solve for falls, and
 //! the floating curve is searched on the gradient alone. (Raising the full-space band to 10⁻⁶ P
-//! saves 7 % of the evaluations on the combined-load 4PCBB-1234 but leads the coupling of a
+//! saves 9 % of the evaluations on the combined-load 4PCBB-1234, 12 900 against 14 200, but it
+//! moves the paper's A1 at 1 000 rpm to another coupled state, and it leads the coupling of a
 //! random bearing of docs/model.md §8.4, seed 13 bearing 14, along a branch whose power keeps
-//! rising, and it fails; not adopted.)
+//! rising, so that it fails; not adopted.)
 //!
 //! ## Global minimum
 //! P can have several local minima (a ball of three or four contacts can roll with one or
@@ -678,7 +680,15 @@ fn minimise(
 /// moving with the cuts), more than the power change the gradient predicts; a descent test on
 /// the power values then stalled at a reduced gradient ~10⁻² of |∇P| (measured on the
 /// combined-load 4PCBB-1234, 2026-12-25). The curvature reported is the secant's across the
-/// last step, kept as the correction of the reduced Hessian.
+/// last step where it is positive (else the analytic one), kept as the correction of the
+/// reduced Hessian. A stationary point whose curvature is negative is returned as it is: it is
+/// no valid minimum, and [`local_minimum`] tries the walls next. Tried on 2026-12-25 and not
+/// adopted: leaving such a point along the curve, as [`minimise`] does on a wall, with
+/// negative secants kept as the curvature, a bracket dropped when its ends do not follow the
+/// tangent, and restored points rejected where the curve turns by more than 60°. With all four,
+/// a random bearing of docs/model.md §8.4 that converged before failed (seed 13, bearing 9).
+/// Without the last, or with positive secants only, another one failed (bearing 14). In both
+/// failures no coupled state passed the search on its own geometry.
 fn minimise_on_curve(
     ball: &BallForceModel,
     start: Vector3<f64>,
@@ -742,7 +752,7 @@ fn minimise_on_curve(
                         upper = Some((b, 0.5 * gb));
                     }
                 }
-                let ((a, ga), (b, gb)) = (lower?, upper?);
+                let (ga, gb) = (lower.map_or(ga, |l| l.1), upper.map_or(gb, |u| u.1));
                 if (b - a).norm() <= 1e-13 * p.omega.norm() {
                     // A kink of the sums' derivative, not a stationary point.
                     return Some(done(p, opt, iteration, curvature));
@@ -1285,8 +1295,9 @@ mod tests {
     /// 2026-12-25 stalled from 2.1 rad/s at a stationarity of 8·10⁻³, 50 iterations; this test
     /// then fails). The reference is the minimum of the full-space method
     /// ([`minimise_sqp`], Karush–Kuhn–Tucker steps from the minimum's neighbourhood), a
-    /// different path to the same point: both meet a stationarity of 10⁻⁹ of |∇P|, so 10⁻⁶ of
-    /// |ω_b| is far above their differences and far below any kinematic difference reported.
+    /// different path to the same point: both are converged (stationarity ≤ 10⁻⁸ of |∇P|), so
+    /// 10⁻⁶ of |ω_b| is far above their differences and far below any kinematic difference
+    /// reported.
     #[test]
     fn a_floating_ball_reaches_its_minimum_on_the_curve() {
         let mut p = super::inputs::quasi_dynamic_1234(
