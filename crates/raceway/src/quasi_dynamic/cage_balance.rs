@@ -106,6 +106,14 @@ impl CageEvaluation {
     pub(super) fn failed_ball(&self) -> Option<usize> {
         self.motions.iter().position(|m| !m.converged)
     }
+
+    /// Every ball remembers the state of the same ball in `other` (the same balls solved by
+    /// another search) and the minima it knows ([`BallKinematics::remember`]).
+    pub(super) fn remember(&mut self, other: &Self) {
+        for (m, o) in self.motions.iter_mut().zip(&other.motions) {
+            m.remember(o);
+        }
+    }
 }
 
 impl QuasiDynamicProblem {
@@ -340,9 +348,7 @@ impl QuasiDynamicProblem {
             if !moved {
                 // The state stays; the other minima the search met are carried with it (a
                 // continuation, e.g. the second pass of §8.5, revisits them).
-                for (m, c) in x.motions.iter_mut().zip(&checked.motions) {
-                    m.remember(c);
-                }
+                x.remember(&checked);
                 break;
             }
             let mut other: Vec<BallStart> = checked

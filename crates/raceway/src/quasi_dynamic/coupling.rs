@@ -454,19 +454,16 @@ impl QuasiDynamicProblem {
                 {
                     // No state of lower power: the minima the search met are carried with the
                     // state (the second pass, or the next point of a sweep, revisits them).
-                    for (m, o) in evaluation.motions.iter_mut().zip(&other.motions) {
-                        m.remember(o);
-                    }
+                    evaluation.remember(other);
                 } else if let Ok(other) = checked {
                     // A state left before (the coupling from the lower one drifted back to it)
                     // is named once; every switch counts against the budget.
                     let here = self.bearing_power(&evaluation);
+                    let lower_power = self.bearing_power(&other);
                     // Kept with the minima the search met (the lower state's among them), which
                     // a continuation from it revisits.
                     let mut kept = evaluation.clone();
-                    for (m, o) in kept.motions.iter_mut().zip(&other.motions) {
-                        m.remember(o);
-                    }
+                    kept.remember(&other);
                     left = Some(LeftState {
                         geometry: current.clone(),
                         evaluation: kept,
@@ -474,7 +471,7 @@ impl QuasiDynamicProblem {
                         iteration,
                         residual,
                         power: here,
-                        lower: self.bearing_power(&other),
+                        lower: lower_power,
                     });
                     switch_count += 1;
                     if !switches.iter().any(|p| (p / here - 1.0).abs() < 1e-4) {
@@ -486,7 +483,7 @@ impl QuasiDynamicProblem {
                         let message = format!(
                             "no coupled state is the power minimum on its own geometry: in {switch_count} switches the coupled states [W] {} were each left for one of lower power found on their final geometry (the last {:.6e} W)",
                             powers.join(", "),
-                            self.bearing_power(&other)
+                            lower_power
                         );
                         return fail(
                             current,
