@@ -50,11 +50,12 @@ const MAX_CONTINUATION_STEP: f64 = 1.25;
 /// The state a coupled solve starts from.
 #[derive(Clone, Copy, Debug)]
 pub(super) enum Continuation<'a> {
-    /// The quasi-static (race-control) start; the other steady states are searched on the
-    /// first geometry.
+    /// The quasi-static (race-control) start: every ball is solved at the first cage speed
+    /// from control by every loaded contact, the other steady states are searched on the
+    /// geometries the loading converges on.
     Cold,
     /// A neighbouring operating point's state (a sweep), continued; the other steady states
-    /// are searched on the first geometry.
+    /// are searched on the geometries the loading converges on.
     Neighbour(&'a QuasiDynamicSolution),
     /// This point's own state from the first pass with the search rule, on whose final
     /// geometry the search from control by every loaded contact was made: continued with the
@@ -182,10 +183,9 @@ impl QuasiDynamicProblem {
     }
 
     /// The coupled iteration from the quasi-static start or from a previous state (`from`),
-    /// the other steady states searched on the first geometry (from the starts of control by
-    /// every loaded contact and the minima met so far) and, under power minimisation, on every
-    /// geometry the loading converges on; from a [`Continuation::Searched`] state on the
-    /// converged geometries only, among the minima met.
+    /// under power minimisation the other steady states searched on every geometry the
+    /// loading converges on (from the starts of control by every loaded contact and the minima
+    /// met so far; from a [`Continuation::Searched`] state among the minima met only).
     pub(super) fn solve_coupled(
         &self,
         solver: &SolverOptions,
@@ -353,15 +353,26 @@ impl QuasiDynamicProblem {
             }
         };
         for iteration in 0..self.options.max_coupling_iterations {
-            // The other steady states are looked for on the first geometry, and (power
-            // minimisation) on every geometry the loading converges on, below.
+            // The other steady states are looked for (power minimisation) on the geometries
+            // the loading converges on, below, not on the first one: a cold start solves its
+            // balls there from control by every loaded contact at its first cage speed, and
+            // the continued branch is then taken to the cage root. (Until 2026-12-25 each
+            // ball was also solved from its other minima and from control by every contact at
+            // the first geometry's root, and the cage root sought again from lower states:
+            // on the combined-load 4PCBB-1234 point that took 5 300 of 14 200 ball
+            // evaluations, and its second root ended on a jump and was discarded. Without it
+            // that point, the pure thrust, every point of A1 and A2 and the validation
+            // sweeps end on the same states; of 108 random points 5 end on other coexisting
+            // states, within 0.4 % in power, 2 higher and 3 lower — docs/model.md §8.5. The
+            // discovery at the first cage speed is needed: started from race control alone, A1
+            // at 1 000 rpm ends on a state of 90.4 W instead of 48.4 W, in 36 s.)
             let saved = starts.clone();
-            let first = if iteration == 0 && !searched {
-                GlobalCheck::Discover
-            } else {
-                GlobalCheck::None
-            };
-            let mut evaluation = match self.solve_cage(&current, cage_speed, &mut starts, first) {
+            let mut evaluation = match self.solve_cage(
+                &current,
+                cage_speed,
+                &mut starts,
+                GlobalCheck::None,
+            ) {
                 Ok(e) => e,
                 Err(message) => {
                     // A continued branch that lost its cage balance on the new geometry (power
