@@ -51,8 +51,8 @@ const MAX_CONTINUATION_STEP: f64 = 1.25;
 #[derive(Clone, Copy, Debug)]
 pub(super) enum Continuation<'a> {
     /// The quasi-static (race-control) start: every ball is solved at the first cage speed
-    /// from control by every loaded contact, the other steady states are searched on the
-    /// geometries the loading converges on.
+    /// from control by every loaded contact (power minimisation); the other steady states
+    /// are searched on the geometries the loading converges on.
     Cold,
     /// A neighbouring operating point's state (a sweep), continued; the other steady states
     /// are searched on the geometries the loading converges on.
@@ -62,8 +62,8 @@ pub(super) enum Continuation<'a> {
     /// problem's rule; under power minimisation, once the loading has converged (also on the
     /// first geometry), every ball is solved again from its own state and the other minima
     /// it carries from the first pass's searches ([`GlobalCheck::Known`]), and the coupling
-    /// goes on from a state of lower power. Searched afresh instead (on the first and the
-    /// final geometry), the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same
+    /// goes on from a state of lower power. Searched afresh instead (measured before
+    /// 2026-12-25, when the first geometry's root was searched too), the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same
     /// state and takes 16.6 s instead of 11.1 s, the pure thrust 0.74 s instead of 0.43 s
     /// (criterion medians, docs/model.md §8.5).
     Searched(&'a QuasiDynamicSolution),
@@ -354,16 +354,17 @@ impl QuasiDynamicProblem {
         };
         for iteration in 0..self.options.max_coupling_iterations {
             // The other steady states are looked for (power minimisation) on the geometries
-            // the loading converges on, below, not on the first one: a cold start solves its
-            // balls there from control by every loaded contact at its first cage speed, and
-            // the continued branch is then taken to the cage root. (Until 2026-12-25 each
+            // the loading converges on, below, not at the cage root of the first geometry
+            // unless its loading has converged: a cold start solves its balls on the first
+            // geometry from control by every loaded contact at its first cage speed, and the
+            // continued branch is then taken to the cage root. (Until 2026-12-25 each
             // ball was also solved from its other minima and from control by every contact at
             // the first geometry's root, and the cage root sought again from lower states:
             // on the combined-load 4PCBB-1234 point that took 5 300 of 14 200 ball
             // evaluations, and its second root ended on a jump and was discarded. Without it
             // that point, the pure thrust, every point of A1 and A2 and the validation
             // sweeps end on the same states; of 108 random points 5 end on other coexisting
-            // states, within 0.4 % in power, 2 higher and 3 lower — docs/model.md §8.5. The
+            // states, within 0.4 % in power, 3 lower and 2 higher — docs/model.md §8.5. The
             // discovery at the first cage speed is needed: started from race control alone, A1
             // at 1 000 rpm ends on a state of 90.4 W instead of 48.4 W, in 36 s.)
             let saved = starts.clone();
@@ -434,13 +435,13 @@ impl QuasiDynamicProblem {
             };
             let (mut loading, mut residual) = measure(&evaluation);
             if residual <= tolerance
-                && (iteration > 0 || searched)
                 && self.options.hypothesis == KinematicHypothesis::PowerMinimisation
             {
                 // The coupled state continues the branches chosen on the first geometry: on
-                // the final one the other minima met are checked again (a cold solve also
-                // searches them afresh from control by every loaded contact: the first
-                // geometry's search can miss the minima the fed-back loading brings, e.g. the
+                // the final one (the first too, if its loading has converged) the other minima
+                // met are checked (a cold or neighbour solve also searches them afresh from
+                // control by every loaded contact: the discovery at a cold solve's first cage
+                // speed can miss the minima the fed-back loading brings, e.g. the
                 // 4PCBB-1234 at 1 700 rpm, 121.0 W without, 92.4 W with), and the coupling goes
                 // on from a state of lower power if there is one, which is checked on its own
                 // final geometry in turn: a state is accepted only where no ball has a
