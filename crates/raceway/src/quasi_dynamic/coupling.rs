@@ -63,9 +63,10 @@ pub(super) enum Continuation<'a> {
     /// first geometry), every ball is solved again from its own state and the other minima
     /// it carries from the first pass's searches ([`GlobalCheck::Known`]), and the coupling
     /// goes on from a state of lower power. Searched afresh instead (measured before
-    /// 2026-12-25, when the first geometry's root was searched too), the combined-load 4PCBB-1234 point (10 000 rpm) ends on the same
-    /// state and takes 16.6 s instead of 11.1 s, the pure thrust 0.74 s instead of 0.43 s
-    /// (criterion medians, docs/model.md §8.5).
+    /// 2026-12-25, when the first geometry's root was searched too), the combined-load
+    /// 4PCBB-1234 point (10 000 rpm) ends on the same state and takes 16.6 s instead of
+    /// 11.1 s, the pure thrust 0.74 s instead of 0.43 s (criterion medians, docs/model.md
+    /// §8.5).
     Searched(&'a QuasiDynamicSolution),
 }
 
