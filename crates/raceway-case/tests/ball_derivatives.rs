@@ -20,9 +20,10 @@ fn relative_error(a: &[f64], b: &[f64]) -> f64 {
     diff / scale.max(f64::MIN_POSITIVE)
 }
 
-/// Checks the gradients (tolerance `gradient`) and the power Hessian (`hessian`) of the
-/// first ball of the 4PCBB-1234 at 10 000 rpm under `quadrature`.
-fn check(quadrature: Quadrature, gradient: f64, hessian: f64, diagonal: f64) {
+/// Checks the gradients (tolerance `gradient`), the power Hessian (`hessian` for its rows,
+/// `diagonal` for its diagonal) and the diagonals of the Hessians of ω·M and F_CBC
+/// (`constraints`) of the first ball of the 4PCBB-1234 at 10 000 rpm under `quadrature`.
+fn check(quadrature: Quadrature, gradient: f64, hessian: f64, diagonal: f64, constraints: f64) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/4pcbb-1234.toml");
     let case = read_case(&path).expect("case");
     let p = case.quasi_dynamic().cloned().expect("qd");
@@ -64,6 +65,16 @@ fn check(quadrature: Quadrature, gradient: f64, hessian: f64, diagonal: f64) {
                     exact[i].grad[k]
                 );
             }
+            // The Hessians of the constraints ω·M and F_CBC: their diagonals.
+            for (name, i) in [("ω·M", 1), ("F_CBC", 2)] {
+                let fd = (fp[i].grad[k] - fm[i].grad[k]) / (2.0 * h);
+                let ex = exact[i].hess[k][k];
+                let err = (fd - ex).abs() / ex.abs();
+                assert!(
+                    err < constraints,
+                    "∂²{name}/∂x{k}²: fd {fd:e} exact {ex:e} ({err:e})"
+                );
+            }
             let fd: Vec<f64> = (0..4)
                 .map(|l| (fp[0].grad[l] - fm[0].grad[l]) / (2.0 * h))
                 .collect();
@@ -86,11 +97,12 @@ fn check(quadrature: Quadrature, gradient: f64, hessian: f64, diagonal: f64) {
 
 /// With a fixed tensor rule (nodes independent of the kinematics) the dual numbers must
 /// reproduce the difference quotients to the differences' own accuracy (3·10⁻⁵ of the scale
-/// seen, 10⁻⁴ asserted): a missing term of the chain (film, fluid share, thermal factor,
-/// drag, rolling force) is of the order of the term itself and shows.
+/// seen, 10⁻⁴ asserted; 10⁻³ for the diagonals of the constraints' Hessians, 1.7·10⁻⁴ seen on
+/// the small yaw curvature of ω·M): a missing term of the chain (film, fluid share, thermal
+/// factor, drag, rolling force) is of the order of the term itself and shows.
 #[test]
 fn derivatives_of_a_fixed_rule_are_exact() {
-    check(Quadrature::tensor(12, 12), 1e-4, 1e-4, 1e-4);
+    check(Quadrature::tensor(12, 12), 1e-4, 1e-4, 1e-4, 1e-3);
 }
 
 /// With the default split rule the dual numbers differentiate the rule with its nodes held
@@ -99,10 +111,13 @@ fn derivatives_of_a_fixed_rule_are_exact() {
 /// pole the nodes are graded to: 2.3 % seen on ∂P/∂ω_c): 5·10⁻² of the gradient's scale. The power
 /// Hessian's diagonal agrees to 10⁻³ (10⁻² asserted); its small cross terms, two orders
 /// below the diagonal, only to ≈ 9 % of the row (15 % asserted): the solver corrects its
-/// Hessian with secant updates (docs/model.md §8).
+/// Hessian with secant updates (docs/model.md §8). The Hessians of ω·M and F_CBC are principal
+/// values across the pole lines (docs/model.md §7.2): with the parts next to those cuts
+/// mirrored their diagonals agree to ≤ 3.3 % (5 % asserted); before, they were off by 4 % to a
+/// factor of 6.
 #[test]
 fn derivatives_of_the_default_rule_follow_the_values() {
-    check(Quadrature::DEFAULT, 5e-2, 0.15, 1e-2);
+    check(Quadrature::DEFAULT, 5e-2, 0.15, 1e-2, 5e-2);
 }
 
 /// The values of an evaluation do not depend on the derivatives asked for: the power

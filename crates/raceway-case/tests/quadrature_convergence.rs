@@ -13,7 +13,7 @@
 //! perturbations, not a power minimum whose net traction cancels).
 
 use nalgebra::{Rotation3, Vector3};
-use raceway::quasi_dynamic::QuasiDynamicProblem;
+use raceway::quasi_dynamic::{KinematicHypothesis, QuasiDynamicProblem};
 use raceway::quasi_static::MAX_CONTACTS;
 use raceway::traction::{Quadrature, TractionResult};
 use raceway_case::parse_case_in;
@@ -77,21 +77,30 @@ fn problem(
     )
 }
 
-fn with_rule(p: &QuasiDynamicProblem, rule: Quadrature) -> QuasiDynamicProblem {
+/// The problem under `hypothesis` with `rule` (power minimisation's ball models mirror the pole
+/// cuts, `Quadrature::principal_values`; the others do not).
+fn with_rule(
+    p: &QuasiDynamicProblem,
+    rule: Quadrature,
+    hypothesis: KinematicHypothesis,
+) -> QuasiDynamicProblem {
     let mut options = *p.options();
+    options.hypothesis = hypothesis;
     options.tribology.quadrature = rule;
     p.clone().with_options(options).expect("valid options")
 }
 
-/// The traction of every loaded contact of ball `j` at angular velocity `omega` under `rule`.
+/// The traction of every loaded contact of ball `j` at angular velocity `omega` under `rule`,
+/// as the ball models of `hypothesis` integrate it.
 fn tractions(
     p: &QuasiDynamicProblem,
     qs: &raceway::quasi_static::QuasiStaticSolution,
     j: usize,
     omega: &Vector3<f64>,
     rule: Quadrature,
+    hypothesis: KinematicHypothesis,
 ) -> Vec<TractionResult> {
-    let p = with_rule(p, rule);
+    let p = with_rule(p, rule, hypothesis);
     let balls = p.ball_models(qs);
     let mut details: [Option<raceway::quasi_dynamic::ContactForces>; MAX_CONTACTS] =
         Default::default();
@@ -123,7 +132,14 @@ fn default_rule_converges_on_the_hard_contacts() {
         Tribology::ShearHeating,
         Tribology::DataSheet,
     ];
+    // Per law, the default rule as power minimisation (pole cuts mirrored) and as the other
+    // hypotheses integrate it.
     let mut worst = [[0.0f64; 3]; 4];
+    let mut worst_plain = [[0.0f64; 3]; 4];
+    let (pm, eq) = (
+        KinematicHypothesis::PowerMinimisation,
+        KinematicHypothesis::Equilibrium,
+    );
     let mut worst_reference = [0.0f64; 3];
     let mut count = 0;
     for (law, &tribology) in laws.iter().enumerate() {
@@ -169,17 +185,22 @@ fn default_rule_converges_on_the_hard_contacts() {
                             ("yawed", yaw),
                             ("spun", spun),
                         ] {
-                            let r = tractions(&p, &qs, j, &omega, reference);
-                            let c = tractions(&p, &qs, j, &omega, check);
-                            let d = tractions(&p, &qs, j, &omega, default);
+                            let r = tractions(&p, &qs, j, &omega, reference, eq);
+                            let c = tractions(&p, &qs, j, &omega, check, eq);
+                            let d = tractions(&p, &qs, j, &omega, default, pm);
+                            let dp = tractions(&p, &qs, j, &omega, default, eq);
                             assert_eq!((d.len(), c.len()), (r.len(), r.len()));
+                            assert_eq!(dp.len(), r.len());
                             for k in 0..r.len() {
                                 let e = errors(&d[k], &r[k]);
+                                let ep = errors(&dp[k], &r[k]);
                                 let er = errors(&r[k], &c[k]);
                                 for i in 0..3 {
                                     worst[law][i] = worst[law][i].max(e[i]);
+                                    worst_plain[law][i] = worst_plain[law][i].max(ep[i]);
                                     worst_reference[i] = worst_reference[i].max(er[i]);
                                 }
+                                let e = [e[0].max(ep[0]), e[1].max(ep[1]), e[2].max(ep[2])];
                                 let what = format!(
                                     "{file} {rpm} rpm {axial} N axial, {} N radial, ball {j} {variant} contact {k} ({:?}): force, moment, power off by {} (reference {})",
                                     radial_share * axial,
@@ -201,15 +222,20 @@ fn default_rule_converges_on_the_hard_contacts() {
     // Measured (2026-12-24): 896 contacts; Houpert at most 0.34 % (force), 0.12 % (moment),
     // 0.09 % (power), Newtonian 0.09 %, 0.03 %, 0.05 %, with shear heating 0.31 %, 0.10 %,
     // 0.07 %, the data-sheet oil 0.15 %, 0.07 %, 0.02 % (the worst all under pure thrust); the
-    // reference within 7·10⁻⁷ of 96 × 80. The rule before the centre-cut fix (§7.2) fails it:
+    // reference within 7·10⁻⁷ of 96 × 80. Measured again (2026-12-25) with power
+    // minimisation's rule, whose pole cuts are mirrored for the principal values of the Hessians
+    // (§7.2): the same worst errors, but the data-sheet oil's 0.06 %, 0.03 %, 0.02 % against the
+    // plain rule's 0.15 %, 0.07 %, 0.02 %. The rule before the centre-cut fix (§7.2) fails it:
     // 23 % in force on the yawed Newtonian contact of the 4PCBB-13 at 6 kN, 10 000 rpm.
-    println!(
-        "{count} contacts; worst (force, moment, power): Houpert {}, Newtonian {}, shear heating {}, data-sheet oil {}, reference {}",
-        triple(&worst[0]),
-        triple(&worst[1]),
-        triple(&worst[2]),
-        triple(&worst[3]),
-        triple(&worst_reference)
-    );
+    for (what, w) in [("mirrored pole cuts", &worst), ("plain", &worst_plain)] {
+        println!(
+            "{count} contacts, {what}; worst (force, moment, power): Houpert {}, Newtonian {}, shear heating {}, data-sheet oil {}, reference {}",
+            triple(&w[0]),
+            triple(&w[1]),
+            triple(&w[2]),
+            triple(&w[3]),
+            triple(&worst_reference)
+        );
+    }
     assert!(count >= 800, "the set has {count} contacts");
 }

@@ -507,7 +507,7 @@ impl QuasiDynamicProblem {
                 above = Some((w, x.torque, x.torque_slope));
             }
             // The exact slope, or the secant of the last two cage speeds once they are close
-            // (the slope carries the error of the ball Hessians, ~10 %; the secant converges
+            // (the slope carries the error of the ball Hessians; the secant converges
             // superlinearly on the smooth stretches of T).
             let regimes: Vec<PocketRegime> = x.motions.iter().map(|m| m.pocket).collect();
             let slope = match previous {

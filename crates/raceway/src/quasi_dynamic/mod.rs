@@ -350,6 +350,12 @@ impl QuasiDynamicProblem {
             self.quasi_static.speeds().inner,
             self.quasi_static.speeds().outer,
         );
+        // Power minimisation steers by the Hessians of the force and moment: their principal
+        // values at the pole lines (docs/model.md §7.2).
+        let mut tribology = self.options.tribology;
+        if self.options.hypothesis == KinematicHypothesis::PowerMinimisation {
+            tribology.quadrature = tribology.quadrature.with_principal_values(true);
+        }
         qs.balls
             .iter()
             .map(|b| {
@@ -359,7 +365,7 @@ impl QuasiDynamicProblem {
                     speeds,
                     lubrication,
                     self.temperatures,
-                    self.options.tribology,
+                    tribology,
                 )
             })
             .collect()

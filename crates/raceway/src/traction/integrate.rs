@@ -47,6 +47,26 @@
 //! The second derivatives include every term in v, h and ψ (through the fluid pressure ψp of the
 //! viscosity and the limiting stress, and the asperity share 1 − ψ); with shear heating they use
 //! the isothermal curvature of the heated stress (exact first derivatives).
+//!
+//! ## Principal values at the pole lines
+//! The node force is f = −∇_v W(s), W′ = σ (the dissipation potential), so its second
+//! derivatives are the third derivatives of W. Where a Coulomb-like stress (asperity friction,
+//! a capped Eyring stress) keeps its magnitude as the sliding vanishes, W_ttt ≈ −3σ v_t v_w²/s⁵
+//! near the spin pole, and its integral along a line is ≈ −2σ*/(ω_s v₀t(ξ)): a pole
+//! 1/(ξ − ξ*), odd across the pole line ξ* where the spin pole lies inside the ellipse (the
+//! power's second derivatives, ∝ 1/s, only have an integrable logarithmic peak). The Hessians of
+//! the force and the moment are its principal value, which a rule graded differently on the two
+//! sides of the cut misses: with 12 × 10 points the Hessians of ω·M and of the pocket force
+//! along the yaw of a floating ball of the combined-load 4PCBB-1234 were off by factors of 3–10
+//! at every order (48 × 40 as much), the power's within 10⁻³. So, for a rule with
+//! [`Quadrature::principal_values`] (power minimisation's), the two parts next to a pole
+//! cut are made mirror images (`Cuts::pieces`), with the weight `pole_weight` (full where
+//! the spin pole's Hertz pressure is a tenth of the peak, none outside the ellipse, where the
+//! line integrals are smooth, so that the rule is continuous): the diagonals of those Hessians
+//! then agree with difference quotients of the gradients to ≤ 3.3 % and the power's curvature
+//! along a floating ball's constraint curve to 5·10⁻⁴ (tests `ball_derivatives` of the case
+//! crate and `the_curvature_along_the_floating_curve_is_exact`), and the values stay within
+//! the criterion above (force 0.34 %, moment 0.12 %, power 0.09 % on the same 896 contacts).
 
 use super::{ContactPatch, FilmState, SurfaceVelocities, TractionResult};
 use crate::lubricant::shear::{StressDerivatives, asinh_positive, heated_shear_stress};
@@ -77,6 +97,12 @@ pub struct Quadrature {
     pub transverse: usize,
     /// Points along the rolling direction, per piece.
     pub rolling: usize,
+    /// Split rules: mirror the parts next to the pole cuts where the spin pole lies inside the
+    /// ellipse, so that the second derivatives of the force and the moment are their principal
+    /// values (module docs). Power minimisation, which steers by those Hessians, sets it; it
+    /// adds a part per such cut, which the other hypotheses (values and first derivatives
+    /// only) do not need.
+    pub principal_values: bool,
 }
 
 impl Quadrature {
@@ -91,6 +117,7 @@ impl Quadrature {
             scheme: QuadratureScheme::Split,
             transverse,
             rolling,
+            principal_values: false,
         }
     }
 
@@ -100,6 +127,15 @@ impl Quadrature {
             scheme: QuadratureScheme::Tensor,
             transverse,
             rolling,
+            principal_values: false,
+        }
+    }
+
+    /// The same rule, with the principal values of the Hessians or without.
+    pub const fn with_principal_values(self, principal_values: bool) -> Self {
+        Self {
+            principal_values,
+            ..self
         }
     }
 }
@@ -249,6 +285,7 @@ pub fn integrate_with(
         lubricant,
         level,
         glass_pressure: lubricant.viscosity.glass_pressure(film.temperature),
+        principal_values: quadrature.principal_values,
     };
     let split = quadrature.scheme == QuadratureScheme::Split;
     let truncated = (chi_lo > -FRAC_PI_2 + 1e-12, chi_hi < FRAC_PI_2 - 1e-12);
@@ -327,6 +364,9 @@ struct Cuts {
     count: usize,
     /// Whether the ends are truncations (graded from the features beyond them).
     truncated: (bool, bool),
+    /// How far the two parts next to each cut are made mirror images, μ ∈ [0, 1] (0: not at
+    /// all; see [`Self::pieces`]).
+    mirrored: [f64; 12],
 }
 
 /// Fade distance of the grading of a truncated end by the features beyond it \[rad\].
@@ -343,6 +383,7 @@ impl Cuts {
             features: [(0.0, 0.0); 12],
             count: 0,
             truncated,
+            mirrored: [0.0; 12],
         }
     }
 
@@ -355,17 +396,24 @@ impl Cuts {
         }
     }
 
-    /// The cuts inside (lo, hi), sorted.
-    fn interior(&self) -> ([f64; 12], usize) {
-        let mut out = [0.0; 12];
+    /// Mirrors the parts next to the last feature added by `weight` μ ∈ [0, 1].
+    fn mirror_last(&mut self, weight: f64) {
+        if self.count > 0 {
+            self.mirrored[self.count - 1] = weight.clamp(0.0, 1.0);
+        }
+    }
+
+    /// The cuts inside (lo, hi), sorted, with their mirroring weights.
+    fn interior(&self) -> ([(f64, f64); 12], usize) {
+        let mut out = [(0.0, 0.0); 12];
         let mut n = 0;
-        for &(x, _) in &self.features[..self.count] {
+        for (&(x, _), &mirrored) in self.features[..self.count].iter().zip(&self.mirrored) {
             if x > self.lo && x < self.hi {
-                out[n] = x;
+                out[n] = (x, mirrored);
                 n += 1;
             }
         }
-        out[..n].sort_by(f64::total_cmp);
+        out[..n].sort_by(|a, b| a.0.total_cmp(&b.0));
         (out, n)
     }
 
@@ -398,34 +446,80 @@ impl Cuts {
 
     /// The parts of the rule: (start, signed length, grading width at the start; 0 for a plain
     /// part) for [`PieceMap`].
+    ///
+    /// Each interval between cuts is split into a part graded towards either end. At a mirrored
+    /// cut the longer of the two parts next to it is cut to the length ℓ of the shorter, so that
+    /// their nodes are mirror images about the cut, and what is left of it becomes a part of
+    /// its own, graded towards its end nearer the cut over g + ℓ (g the cut's grading width, as
+    /// a feature's grading grows with the distance from it). As the two lengths meet, that part
+    /// vanishes: the rule stays continuous.
     fn pieces(&self, mut visit: impl FnMut(f64, f64, f64)) {
         let (cuts, n) = self.interior();
         let (lo, hi) = (self.lo, self.hi);
-        let mut points = [(0.0, 0.0); 14];
-        points[0] = (lo, self.end_grading(lo, self.truncated.0, |x| x <= lo));
+        // (position, grading width, mirroring weight).
+        let mut points = [(0.0, 0.0, 0.0); 14];
+        points[0] = (lo, self.end_grading(lo, self.truncated.0, |x| x <= lo), 0.0);
         for k in 0..n {
-            points[k + 1] = (cuts[k], self.grading(cuts[k]));
+            points[k + 1] = (cuts[k].0, self.grading(cuts[k].0), cuts[k].1);
         }
-        points[n + 1] = (hi, self.end_grading(hi, self.truncated.1, |x| x >= hi));
+        points[n + 1] = (hi, self.end_grading(hi, self.truncated.1, |x| x >= hi), 0.0);
+        // Per interval: the point between its parts graded towards its start and its end; None
+        // for one plain part (neither end graded).
+        let mut splits: [Option<f64>; 13] = [None; 13];
+        for k in 0..=n {
+            let ((x0, g0, _), (x1, g1, _)) = (points[k], points[k + 1]);
+            let (e0, e1) = (1.0 / g0, 1.0 / g1);
+            if e0 + e1 > 0.0 {
+                splits[k] = Some(x0 + (x1 - x0) * (e0 / (e0 + e1)));
+            }
+        }
         // Parts shorter than 10⁻¹² of the interval are left out (their share of the integral
         // is below that).
         let negligible = 1e-12 * (hi - lo);
         for k in 0..=n {
-            let ((x0, g0), (x1, g1)) = (points[k], points[k + 1]);
+            let ((x0, g0, m0), (x1, g1, m1)) = (points[k], points[k + 1]);
             if x1 - x0 <= negligible {
                 continue;
             }
-            let (e0, e1) = (1.0 / g0, 1.0 / g1);
-            if e0 + e1 == 0.0 {
+            let Some(split) = splits[k] else {
                 visit(x0, x1 - x0, 0.0);
                 continue;
+            };
+            let (mut first, mut last) = (split - x0, x1 - split);
+            // At a mirrored end, the part next to it is cut to the length of the part on the
+            // cut's other side (by the weight μ), the rest a part of its own.
+            let before = if k > 0 && m0 > 0.0 {
+                splits[k - 1].map(|s| x0 - s)
+            } else {
+                None
+            };
+            let after = if m1 > 0.0 {
+                splits[k + 1].map(|s| s - x1)
+            } else {
+                None
+            };
+            if let Some(l) = before.filter(|&l| l < first) {
+                let rest = m0 * (first - l);
+                first -= rest;
+                if rest > negligible {
+                    visit(x0 + first, rest, g0 + first);
+                }
             }
-            let split = x0 + (x1 - x0) * (e0 / (e0 + e1));
-            if split - x0 > negligible {
-                visit(x0, split - x0, g0);
+            let mut end = split;
+            if let Some(l) = after.filter(|&l| l < last) {
+                let rest = m1 * (last - l);
+                last -= rest;
+                if rest > negligible {
+                    visit(x1 - last, -rest, g1 + last);
+                }
+                end = x1 - last;
             }
-            if x1 - split > negligible {
-                visit(x1, split - x1, g1);
+            if first > negligible {
+                visit(x0, first, g0);
+            }
+            if last > negligible {
+                // (split − x1 as the rule without mirrored cuts has it, to the bit.)
+                visit(x1, if end == split { split - x1 } else { -last }, g1);
             }
         }
     }
@@ -621,6 +715,8 @@ struct Context<'a> {
     lubricant: &'a Lubricant,
     level: u8,
     glass_pressure: f64,
+    /// Whether the pole cuts are mirrored ([`Quadrature::principal_values`]).
+    principal_values: bool,
 }
 
 /// Partial derivatives of the node stress σ(s, h, ψ) = τ + μ_a (1 − ψ) p.
@@ -637,6 +733,28 @@ struct StressPartials {
     s_psi: f64,
     h_psi: f64,
     psi_psi: f64,
+}
+
+/// The mirroring weight μ of a pole line at ξ (see [`Cuts::pieces`]): s(P/0.1), s(t) = t²(3 − 2t)
+/// on [0, 1], with P the Hertz pressure, relative to the peak, at the line's reversal point
+/// ζ* = −v₀w/ω_s (the spin pole), 0 where that lies outside the ellipse. The line integrals of
+/// the second derivatives of the force and the moment have a pole 1/v₀t(ξ) there of a strength
+/// proportional to the stress at the spin pole (the turn of the sliding direction about a point
+/// of vanishing sliding); elsewhere on a pole line the sliding does not vanish and the integrals
+/// are smooth. The weight fades with the pressure at the spin pole, so that the rule stays
+/// continuous as the pole leaves the ellipse.
+fn pole_weight(patch: &ContactPatch, motion: &SurfaceVelocities, xi: f64) -> f64 {
+    let (w0, _, spin) = LineGeometry::new(patch, xi).velocities(motion);
+    let u = xi / patch.transverse_semi_axis;
+    let line = (1.0 - u * u).max(0.0);
+    let reach = patch.rolling_semi_axis * line.sqrt();
+    if spin == 0.0 || reach <= 0.0 {
+        return 0.0;
+    }
+    let v = -w0 / spin / reach;
+    let pressure = (line * (1.0 - v * v).max(0.0)).sqrt();
+    let t = (pressure / 0.1).min(1.0);
+    t * t * (3.0 - 2.0 * t)
 }
 
 impl Context<'_> {
@@ -722,6 +840,9 @@ impl Context<'_> {
             if (c0 + c1 * xi + c2 * q).abs() <= 1e-9 * scale {
                 let (chi, width) = width_at(xi, false);
                 cuts.feature(chi, width);
+                if self.principal_values {
+                    cuts.mirror_last(pole_weight(patch, motion, xi));
+                }
             }
         }
     }
@@ -1609,6 +1730,7 @@ mod pole_tests {
                 lubricant: &oil,
                 level: 0,
                 glass_pressure: f64::INFINITY,
+                principal_values: true,
             };
             let a = patch.transverse_semi_axis;
             let mut cuts = Cuts::new(-FRAC_PI_2, FRAC_PI_2, (false, false));
@@ -1618,10 +1740,15 @@ mod pole_tests {
             // Cuts are the zeros of the slip, plus its extremum (derivative zero).
             let mut exact = Vec::new();
             let (interior, n) = cuts.interior();
-            for &c in &interior[..n] {
+            for &(c, mirrored) in &interior[..n] {
                 let xi = a * c.sin();
                 let h = 1e-7 * a;
                 let derivative = (slip(xi + h) - slip(xi - h)) / (2.0 * h);
+                // Only zeros are mirrored (the principal values of the Hessians).
+                assert!(
+                    mirrored == 0.0 || slip(xi).abs() < 1e-9 * scale,
+                    "cut at {xi}"
+                );
                 if slip(xi).abs() < 1e-9 * scale {
                     exact.push(xi);
                 } else {

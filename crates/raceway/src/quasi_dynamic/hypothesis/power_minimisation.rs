@@ -317,6 +317,34 @@ fn lagrangian_gradient(p: &Point, regime: Regime, multipliers: &Vector2<f64>) ->
     g
 }
 
+/// Leaves the saddle `p` along its direction of negative curvature `d`: the point 10⁻³|ω|
+/// away on the side of lower power, put back onto the regime's constraints, if its power is
+/// below `p`'s (None: no lower power on either side, a degenerate minimum whose curvature's
+/// sign is the quadrature's).
+fn leave_saddle(
+    ball: &BallForceModel,
+    p: &Point,
+    d: Vector3<f64>,
+    cage_speed: f64,
+    regime: Regime,
+    scales: &Scales,
+) -> Option<Point> {
+    let length = 1e-3 * p.omega.norm();
+    [1.0, -1.0]
+        .into_iter()
+        .filter_map(|sign| {
+            restore(
+                ball,
+                p.omega + d * (sign * length),
+                cage_speed,
+                regime,
+                scales,
+            )
+        })
+        .min_by(|a, b| a.power.re.total_cmp(&b.power.re))
+        .filter(|q| q.power.re < p.power.re)
+}
+
 /// Back onto the regime's constraint manifold from `omega`.
 fn restore(
     ball: &BallForceModel,
@@ -578,20 +606,7 @@ fn minimise(
             // A saddle: leave it along the negative curvature, to the side of lower power.
             if let (Some(d), true) = (opt.negative_curvature(), escapes < 3) {
                 escapes += 1;
-                let length = 1e-3 * p.omega.norm();
-                let best = [1.0, -1.0]
-                    .into_iter()
-                    .filter_map(|sign| {
-                        restore(
-                            ball,
-                            p.omega + d * (sign * length),
-                            cage_speed,
-                            regime,
-                            scales,
-                        )
-                    })
-                    .min_by(|a, b| a.power.re.total_cmp(&b.power.re));
-                if let Some(q) = best.filter(|q| q.power.re < p.power.re) {
+                if let Some(q) = leave_saddle(ball, &p, d, cage_speed, regime, scales) {
                     p = q;
                     correction = Matrix2::zeros();
                     opt = Optimality::of(&p, regime, &correction);
@@ -708,6 +723,7 @@ fn minimise_on_curve(
     let mut previous: Option<(Vector3<f64>, f64)> = None;
     let mut curvature: Option<f64> = None;
     let mut trust = 2.5e-3 * p.omega.norm();
+    let mut escapes = 0;
     let done = |p: Point, opt: Optimality, iterations: usize, curvature: Option<f64>| {
         let mut correction = Matrix2::zeros();
         if let Some(c) = curvature {
@@ -732,6 +748,22 @@ fn minimise_on_curve(
             curvature = (secant.is_finite() && secant > 0.0).then_some(secant);
         }
         if opt.stationarity() <= 1e-9 {
+            // A saddle (e.g. a ball rolling without yaw past the bifurcation to yawed rolling):
+            // left along the curve, to the side of lower power, as in [`minimise`].
+            if let (Some(d), true) = (opt.negative_curvature(), escapes < 3) {
+                escapes += 1;
+                if let Some(q) = leave_saddle(ball, &p, d, cage_speed, regime, scales) {
+                    p = q;
+                    opt = Optimality::of(&p, regime, &zero);
+                    orientation = 1.0;
+                    (lower, upper, replaced, previous, curvature) = (None, None, None, None, None);
+                    continue;
+                }
+                // No lower power either side 10⁻³|ω| away: a degenerate minimum.
+                let mut m = done(p, opt, iteration, curvature);
+                m.degenerate = true;
+                return Some(m);
+            }
             return Some(done(p, opt, iteration, curvature));
         }
         let upper_side = g > 0.0;
@@ -1345,5 +1377,59 @@ mod tests {
                 m.iterations
             );
         }
+    }
+
+    /// The curvature of the power along the floating curve at its minimum, from the analytic
+    /// Hessians (Zᵀ∇²L Z, with the Hessians of ω·M and F_CBC weighted by their multipliers),
+    /// against an independent value: the secant of the reduced gradient between the points
+    /// ±0.1 rad/s along the curve with a 48 × 40 rule (only first derivatives, at points restored
+    /// onto the curve). The combined-load 4PCBB-1234 at 10 000 rpm, ball 1 floating: reference
+    /// 0.015148 W s²; the analytic value with the default 12 × 10 rule is 0.015140 (5·10⁻⁴; 5 %
+    /// asserted, the secant's own error over its 0.2 rad/s and the rule's being ≲ 1 %). The
+    /// curvature is a small difference of large terms (0.08 from ∇²P, +0.19 from λ∇²q, −0.25
+    /// from ν∇²F): before the pole lines were mirrored (docs/model.md §7.2) the
+    /// principal-value Hessians of ω·M and F_CBC were off by factors of 3–10 and this value was
+    /// 0.095, six times too large (and of either sign along the coupling), so that the solver's
+    /// Newton steps and the cage torque's slope were wrong.
+    #[test]
+    fn the_curvature_along_the_floating_curve_is_exact() {
+        let base = super::inputs::quasi_dynamic_1234(
+            [10_000.0, 5_000.0, 0.0, 0.0, 0.0],
+            KinematicHypothesis::PowerMinimisation,
+        );
+        // (the analytic curvature, the secant curvature) with `rule`.
+        let curvatures = |rule: Quadrature| {
+            let mut options = *base.options();
+            options.tribology.quadrature = rule;
+            let p = base.clone().with_options(options).expect("valid options");
+            let qs = p.quasi_static().solve(&SolverOptions::default());
+            assert!(qs.status.converged(), "{:?}", qs.status);
+            let balls = p.ball_models(&qs);
+            let (ball, w) = (&balls[0], 461.950739);
+            let scales = Scales::of(ball);
+            let m = minimise_on_curve(ball, Vector3::new(-3661.17, 1747.23, 0.0), w, &scales)
+                .filter(|m| m.converged && m.is_valid(&scales))
+                .expect("the floating minimum");
+            let zero = Matrix2::zeros();
+            let opt = Optimality::of(&m.point, Regime::Floating, &zero);
+            let t = opt.tangent[0];
+            let along = |h: f64| {
+                let q = restore(ball, m.point.omega + t * h, w, Regime::Floating, &scales)
+                    .expect("restored onto the curve");
+                let o = Optimality::of(&q, Regime::Floating, &zero);
+                (
+                    t.dot(&q.omega),
+                    o.reduced_gradient[0] * o.tangent[0].dot(&t).signum(),
+                )
+            };
+            let ((s1, g1), (s0, g0)) = (along(0.1), along(-0.1));
+            (opt.reduced_hessian[(0, 0)], (g1 - g0) / (s1 - s0))
+        };
+        let analytic = curvatures(Quadrature::DEFAULT).0;
+        let reference = curvatures(Quadrature::split(48, 40)).1;
+        assert!(
+            (analytic - reference).abs() <= 0.05 * reference,
+            "analytic {analytic:.5e} against {reference:.5e}"
+        );
     }
 }
