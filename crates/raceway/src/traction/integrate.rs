@@ -52,7 +52,7 @@
 //! The node force is f = −∇_v W(s), W′ = σ (the dissipation potential), so its second
 //! derivatives are the third derivatives of W. Where a Coulomb-like stress (asperity friction,
 //! a capped Eyring stress) keeps its magnitude as the sliding vanishes, W_ttt ≈ −3σ v_t v_w²/s⁵
-//! near the spin pole, and its integral along a line is ≈ −2σ*/(ω_s v₀t(ξ)): a pole
+//! near the spin pole, and its integral along a line is ≈ −2σ*/(|ω_s| v₀t(ξ)): a pole
 //! 1/(ξ − ξ*), odd across the pole line ξ* where the spin pole lies inside the ellipse (the
 //! power's second derivatives, ∝ 1/s, only have an integrable logarithmic peak). The Hessians of
 //! the force and the moment are its principal value, which a rule graded differently on the two

@@ -562,12 +562,13 @@ impl RegimeMinimum {
     }
 }
 
-/// The minimum of one smooth problem from `start` (module docs). The analytic Hessians of F
-/// and of ω·M are inexact where Coulomb-like stresses (asperity friction, Eyring stress near
-/// its limit) turn the sliding direction around the spin pole: their integrands' second
-/// derivatives have lobes of opposite sign that the quadrature resolves poorly (the values and
-/// gradients, whose integrands are bounded or integrable, are accurate). The Lagrangian's
-/// Hessian is therefore the analytic one plus a correction E updated from the exact gradients
+/// The minimum of one smooth problem from `start` (module docs). Where Coulomb-like stresses
+/// (asperity friction, Eyring stress near its limit) turn the sliding direction around the
+/// spin pole, the line integrals of the second derivatives of F and ω·M have a pole whose
+/// principal value power minimisation's rule integrates (docs/model.md §7.2; until 2026-12-25
+/// they were off by factors of 3–10 there); with shear heating the curvature is the
+/// isothermal one. The Lagrangian's Hessian is therefore the analytic one plus a correction E
+/// updated from the exact gradients
 /// along the steps (Powell's symmetric Broyden update of a structured secant method,
 /// Dennis & Schnabel 1983, §9.3): (H(ω_{k+1}) + E_{k+1}) s = ∇L_{k+1} − ∇L_k.
 fn minimise(
@@ -696,14 +697,15 @@ fn minimise(
 /// the power values then stalled at a reduced gradient ~10⁻² of |∇P| (measured on the
 /// combined-load 4PCBB-1234, 2026-12-25). The curvature reported is the secant's across the
 /// last step where it is positive (else the analytic one), kept as the correction of the
-/// reduced Hessian. A stationary point whose curvature is negative is returned as it is: it is
-/// no valid minimum, and [`local_minimum`] tries the walls next. Tried on 2026-12-25 and not
-/// adopted: leaving such a point along the curve, as [`minimise`] does on a wall, with
-/// negative secants kept as the curvature, a bracket dropped when its ends do not follow the
-/// tangent, and restored points rejected where the curve turns by more than 60°. With all four,
-/// a random bearing of docs/model.md §8.4 that converged before failed (seed 13, bearing 9).
-/// Without the last, or with positive secants only, another one failed (bearing 14). In both
-/// failures no coupled state passed the search on its own geometry.
+/// reduced Hessian. A stationary point whose analytic curvature is negative and whose search
+/// met no positive secant (a saddle, e.g. an unyawed floating ball past its bifurcation to
+/// yawed rolling, which the exact Hessians of docs/model.md §7.2 reveal) is left along the
+/// curve to the side of lower power, as [`minimise`] does on a wall ([`leave_saddle`]); with
+/// no lower power either side it is kept as a degenerate minimum. (Tried on 2026-12-25, while
+/// the Hessians of F and ω·M were still wrong at the pole lines, together with negative
+/// secants kept as the curvature, a bracket dropped when its ends do not follow the tangent
+/// and restored points rejected where the curve turns by more than 60°: a random bearing of
+/// docs/model.md §8.4 failed then, seed 13 bearing 9.)
 fn minimise_on_curve(
     ball: &BallForceModel,
     start: Vector3<f64>,
@@ -750,7 +752,8 @@ fn minimise_on_curve(
         if opt.stationarity() <= 1e-9 {
             // A saddle (e.g. a ball rolling without yaw past the bifurcation to yawed rolling):
             // left along the curve, to the side of lower power, as in [`minimise`].
-            if let (Some(d), true) = (opt.negative_curvature(), escapes < 3) {
+            // (Not where the search met a positive secant: its own evidence of a minimum.)
+            if let (Some(d), true, None) = (opt.negative_curvature(), escapes < 3, curvature) {
                 escapes += 1;
                 if let Some(q) = leave_saddle(ball, &p, d, cage_speed, regime, scales) {
                     p = q;
