@@ -396,10 +396,13 @@ impl Cuts {
         }
     }
 
-    /// Mirrors the parts next to the last feature added by `weight` μ ∈ [0, 1].
-    fn mirror_last(&mut self, weight: f64) {
-        if self.count > 0 {
-            self.mirrored[self.count - 1] = weight.clamp(0.0, 1.0);
+    /// A feature as [`Self::feature`] whose adjacent parts are mirrored by `weight` μ ∈ [0, 1]
+    /// (nothing is marked if the feature is not added).
+    fn mirrored_feature(&mut self, x: f64, width: f64, weight: f64) {
+        let before = self.count;
+        self.feature(x, width);
+        if self.count > before {
+            self.mirrored[before] = weight.clamp(0.0, 1.0);
         }
     }
 
@@ -839,10 +842,12 @@ impl Context<'_> {
             // Squaring admits the zeros of c₀ + c₁ξ − c₂q as well: keep the true ones.
             if (c0 + c1 * xi + c2 * q).abs() <= 1e-9 * scale {
                 let (chi, width) = width_at(xi, false);
-                cuts.feature(chi, width);
-                if self.principal_values {
-                    cuts.mirror_last(pole_weight(patch, motion, xi));
-                }
+                let weight = if self.principal_values {
+                    pole_weight(patch, motion, xi)
+                } else {
+                    0.0
+                };
+                cuts.mirrored_feature(chi, width, weight);
             }
         }
     }
