@@ -508,21 +508,19 @@ impl Cuts {
                     visit(x0 + first, rest, g0 + first);
                 }
             }
-            let mut end = split;
             if let Some(l) = after.filter(|&l| l < last) {
                 let rest = m1 * (last - l);
                 last -= rest;
                 if rest > negligible {
                     visit(x1 - last, -rest, g1 + last);
                 }
-                end = x1 - last;
             }
             if first > negligible {
                 visit(x0, first, g0);
             }
             if last > negligible {
-                // (split − x1 as the rule without mirrored cuts has it, to the bit.)
-                visit(x1, if end == split { split - x1 } else { -last }, g1);
+                // (Unshortened, −last is split − x1 to the bit: rounding is odd in the sign.)
+                visit(x1, -last, g1);
             }
         }
     }
@@ -556,7 +554,13 @@ fn centre_blend(context: &Context, p: f64) -> f64 {
         .lubricant
         .viscosity
         .viscosity_and_slope(fluid_pressure, context.node_film.temperature);
-    let t = ((fluid_pressure * slope - 3.0) / 3.0).clamp(0.0, 1.0);
+    smoothstep((fluid_pressure * slope - 3.0) / 3.0)
+}
+
+/// s(t) = t²(3 − 2t) of t clamped to [0, 1]: the blends of the rule (0 to 1 with zero slope at
+/// both ends, so that the rule's derivative in the blended quantity is continuous too).
+fn smoothstep(t: f64) -> f64 {
+    let t = t.clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
 }
 
@@ -756,8 +760,7 @@ fn pole_weight(patch: &ContactPatch, motion: &SurfaceVelocities, xi: f64) -> f64
     }
     let v = -w0 / spin / reach;
     let pressure = (line * (1.0 - v * v).max(0.0)).sqrt();
-    let t = (pressure / 0.1).min(1.0);
-    t * t * (3.0 - 2.0 * t)
+    smoothstep(pressure / 0.1)
 }
 
 impl Context<'_> {
