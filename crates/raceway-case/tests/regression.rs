@@ -106,7 +106,10 @@ fn radially_loaded_209_runs_near_rolling() {
 /// without that fallback it failed, "the cage torque balance did not converge"). The values are
 /// those of the solver before 2026-12-25, a different path (23.33 W, 0.02944 N m,
 /// ω_c/ω_i = 0.44341); the states the two paths end on coexist (docs/model.md §8.4) and differ by
-/// 0.07 % in power and 0.3 % in friction torque, so 0.5 % and 1 % (0.01 % in cage speed).
+/// 0.07 % in power and 0.3 % in friction torque, so 0.5 % and 1 % (0.01 % in cage speed). Since
+/// floats from cold starts wait for the other wall (docs/model.md §8.2, 2026-12-25) the point
+/// ends on that earlier state again (23.330 W, 0.029440 N m, 0.443412), with no switch left in
+/// its report.
 #[test]
 fn a_ball_guided_cage_with_balls_on_both_walls_converges() {
     let s = solve("dgbb-random-ball-guided-light-load.toml", &[]);
@@ -122,6 +125,62 @@ fn a_ball_guided_cage_with_balls_on_both_walls_converges() {
         "{} N m",
         s.friction_torque
     );
+}
+
+/// Coexisting coupled states (cases/regression/dgbb-random-coexisting-states.toml, seed 13
+/// bearing 9 of the random study). With the default budget it converges on a state that is the
+/// power minimum on its own geometry after leaving coupled states of 53.8 and 53.9 W (until
+/// 2026-12-25 every state it reached was left, 55.2, 53.8, 53.9 and 53.8 W, and the budget ran
+/// out: a failure, max-iterations). With a budget of one switch the budget runs out, and the
+/// coupled state of least power left is reported, flagged: every balance holds on it (the
+/// energy balance recomputed from the ring torques and the dissipations, 10⁻⁶; the cage torque,
+/// 10⁻⁶), its diagnostic names the lower uncoupled state and the coupled states left, and its
+/// power is the least of those listed (to the 5 digits printed: 10⁻⁴; the report's loss and the
+/// solver's state power differ by 10⁻⁵ of it).
+#[test]
+fn coexisting_coupled_states_report_the_least_power_one() {
+    let s = solve("dgbb-random-coexisting-states.toml", &[]);
+    assert!(s.status.converged(), "{:?}", s.status);
+    assert!(
+        s.quasi_static
+            .diagnostics
+            .iter()
+            .any(|d| d.contains("other coupled states exist")),
+        "{:?}",
+        s.quasi_static.diagnostics
+    );
+    let case = case("dgbb-random-coexisting-states.toml", &[]);
+    let p = case.quasi_dynamic().cloned().expect("quasi-dynamic");
+    let mut options = *p.options();
+    options.max_state_switches = 1;
+    let s = p.with_options(options).expect("valid").solve(&case.solver);
+    assert!(s.status.converged(), "{:?}", s.status);
+    assert!(s.energy_balance_error < 1e-6, "{}", s.energy_balance_error);
+    assert!(s.cage.torque_residual_relative <= 1e-6);
+    let note = s
+        .quasi_static
+        .diagnostics
+        .iter()
+        .find(|d| d.contains("not the least-power state on its geometry"))
+        .expect("the flag of a state left for a lower one");
+    let listed = |text: &str, from: &str, to: &str| -> Vec<f64> {
+        let start = text.find(from).expect(from) + from.len();
+        let end = start + text[start..].find(to).expect(to);
+        text[start..end]
+            .split(", ")
+            .map(|v| v.trim().parse::<f64>().expect("a power"))
+            .collect()
+    };
+    let left = listed(note, "the coupled states [W] ", " were each left");
+    let lower = listed(note, "a state of lower power was found (", " W against")[0];
+    let power = s.power.total();
+    let least = left.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(left.len() >= 2, "{note}");
+    assert!(
+        (power / least - 1.0).abs() < 1e-4,
+        "{power} W against {left:?}"
+    );
+    assert!(lower < power, "{lower} W below {power} W");
 }
 
 /// Issue 9's target of a land-guided cage under light thrust at very high speed: the 35-mm

@@ -41,9 +41,6 @@ struct LeftState {
     lower: f64,
 }
 
-/// Coupled states one operating point may leave for one of lower power (docs/model.md §8.4).
-const MAX_STATE_SWITCHES: usize = 4;
-
 /// The largest ratio of pure-rolling cage speeds over which a neighbour's state is continued.
 const MAX_CONTINUATION_STEP: f64 = 1.25;
 
@@ -318,9 +315,10 @@ impl QuasiDynamicProblem {
         // The cage speed of the last geometry's state if every ball floated in it, and whether
         // that state was a sliding one (every ball floating on its side of larger share).
         let mut floated: Option<(f64, bool)> = None;
-        // The last coupled state left for one of lower power.
+        // The coupled state of least power among those left for one of lower power.
         let mut left: Option<LeftState> = None;
-        // A failure after a coupled state was left for a lower one: the state left, flagged,
+        // A failure after a coupled state was left for a lower one (the coupling from the lower
+        // one failed, or the switches ran out): the state left of least power, flagged,
         // instead, if its assembly confirms its balances (the failure otherwise).
         let fail = |qs: QuasiStaticSolution,
                     reason: Termination,
@@ -334,7 +332,7 @@ impl QuasiDynamicProblem {
             // The coupling iterations run in all (the failing one included).
             let run = (iteration + 1).min(self.options.max_coupling_iterations);
             geometry.diagnostics.push(format!(
-                "power minimisation: on the final geometry of this state a state of lower power was found ({:.1} W against {:.1} W), but the coupling from it failed ({message}; {run} coupling iterations in all); the state reported satisfies every balance and every ball is at a local minimum of its power, but it is not the least-power state on its geometry (docs/model.md §8.5)",
+                "power minimisation: on the final geometry of this state a state of lower power was found ({:.1} W against {:.1} W), but the coupled iteration from it ended without an accepted state ({message}; {run} coupling iterations in all); the state reported satisfies every balance and every ball is at a local minimum of its power, but it is not the least-power state on its geometry (docs/model.md §8.5)",
                 l.lower, l.power
             ));
             let status = Outcome::converged_after(l.iteration, l.residual, tolerance);
@@ -475,22 +473,27 @@ impl QuasiDynamicProblem {
                     let lower_power = self.bearing_power(&other);
                     // Kept with the minima the search met (the lower state's among them), which
                     // a continuation from it revisits.
-                    let mut kept = evaluation.clone();
-                    kept.remember(&other);
-                    left = Some(LeftState {
-                        geometry: current.clone(),
-                        evaluation: kept,
-                        imposed: imposed.clone(),
-                        iteration,
-                        residual,
-                        power: here,
-                        lower: lower_power,
-                    });
+                    // (The least-power one of the states left is kept: on random bearing
+                    // 13/9 of the study, 15 balls of which several have coexisting yawed
+                    // minima, the switches pass 55.2, 53.8, 53.9 and 53.8 W.)
+                    if left.as_ref().is_none_or(|l| here < l.power) {
+                        let mut kept = evaluation.clone();
+                        kept.remember(&other);
+                        left = Some(LeftState {
+                            geometry: current.clone(),
+                            evaluation: kept,
+                            imposed: imposed.clone(),
+                            iteration,
+                            residual,
+                            power: here,
+                            lower: lower_power,
+                        });
+                    }
                     switch_count += 1;
                     if !switches.iter().any(|p| (p / here - 1.0).abs() < 1e-4) {
                         switches.push(here);
                     }
-                    if switch_count > MAX_STATE_SWITCHES {
+                    if switch_count > self.options.max_state_switches {
                         let powers: Vec<String> =
                             switches.iter().map(|p| format!("{p:.6e}")).collect();
                         let message = format!(
@@ -503,7 +506,7 @@ impl QuasiDynamicProblem {
                             Termination::MaxIterations,
                             message,
                             iteration,
-                            None,
+                            left,
                         );
                     }
                     evaluation = other;

@@ -60,6 +60,10 @@ pub struct QuasiDynamicOptions {
     pub coupling_tolerance: f64,
     /// Coupling iterations. Default 40.
     pub max_coupling_iterations: usize,
+    /// Power minimisation: coupled states one operating point may leave for one of lower power
+    /// found on their own geometry, before the least-power one left is reported, flagged
+    /// (docs/model.md §8.5). Default 4.
+    pub max_state_switches: usize,
 }
 
 impl Default for QuasiDynamicOptions {
@@ -81,6 +85,7 @@ impl QuasiDynamicOptions {
             },
             coupling_tolerance: 1e-4,
             max_coupling_iterations: 40,
+            max_state_switches: 4,
         }
     }
 

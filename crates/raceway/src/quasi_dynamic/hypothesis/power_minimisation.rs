@@ -1058,6 +1058,7 @@ fn local_minimum(
     let mut best_effort: Option<RegimeMinimum> = None;
     let mut iterations = 0;
     let mut float_start = start;
+    let mut deferred = false;
     while let Some(regime) = queue.pop_front() {
         if tried.contains(&regime) {
             continue;
@@ -1068,9 +1069,30 @@ fn local_minimum(
         } else {
             start
         };
-        let found = minimise_sqp(ball, from, cage_speed, regime, scales)
-            .filter(|m| m.optimality.is_minimum())
-            .or_else(|| minimise(ball, from, cage_speed, regime, scales));
+        let sqp = minimise_sqp(ball, from, cage_speed, regime, scales)
+            .filter(|m| m.optimality.is_minimum());
+        // From a start of control by a contact (no regime known), a float the SQP does not
+        // take to a minimum (mostly a saddle: unyawed rolling past its yaw bifurcation) waits
+        // until the other wall has been tried, and the feasible method follows only if that
+        // wall has no valid minimum either. On the combined-load 4PCBB-1234 point those
+        // floats took their descent far along the curve to a minimum whose pocket multiplier
+        // lay outside the friction's bound by a factor of 50–150, the other wall's minimum
+        // then being the ball's: 2 150 of 9 300 ball evaluations (now 7 700 in all, the same
+        // state). (Trying the other wall before every such float, also one the SQP takes to
+        // its minimum at once, costs the pure thrust 26 % more.)
+        if sqp.is_none()
+            && regime == Regime::Floating
+            && hint == PocketRegime::Unknown
+            && !deferred
+            && !tried.contains(&Regime::Wall(-first_wall))
+        {
+            deferred = true;
+            tried.pop();
+            queue.push_front(Regime::Floating);
+            queue.push_front(Regime::Wall(-first_wall));
+            continue;
+        }
+        let found = sqp.or_else(|| minimise(ball, from, cage_speed, regime, scales));
         match found {
             Some(m) => {
                 iterations += m.iterations;
